@@ -1,0 +1,44 @@
+"""curvlib: curvature of surfaces, smooth and discrete.
+
+The executable companion to Chapter 5 (curvature of surfaces). Every
+function that returns a curvature follows one convention (see the book's
+conventions page): outward normals, shape operator ``dn``, so a sphere of
+radius R has ``H = kmin = kmax = 1/R`` and ``K = 1/R^2``;
+``H = (kmin + kmax) / 2``; ``kmin <= kmax`` by value.
+
+``import curvlib`` needs only numpy and scipy; the symbolic part
+(``curvlib.smooth``, sympy) and plotting (``curvlib.plotting``, pyvista) are
+imported on demand.
+"""
+
+# validation
+from .check_mesh import MeshError, check_mesh
+
+# mesh elements: lengths, angles, areas, topology
+from .edge_lengths import edge_lengths
+from .internal_angles import internal_angles, internal_angles_intrinsic
+from .face_areas import face_areas
+from .vertex_areas import VERTEX_AREA_KINDS, corner_areas, vertex_areas
+from .edges import EdgeTopology, edges
+from .boundary_vertices import boundary_edge_count, boundary_vertices
+from .boundary_loops import boundary_loops
+from .euler_characteristic import euler_characteristic
+
+# Gaussian curvature (§5.7.2)
+from .angle_defect import angle_defect, angle_defect_intrinsic
+from .boundary_geodesic_curvature import boundary_geodesic_curvature
+from .gaussian_curvature import gaussian_curvature
+
+# meshes with exact curvature
+from . import shapes
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "MeshError", "check_mesh",
+    "edge_lengths", "internal_angles", "internal_angles_intrinsic", "face_areas",
+    "VERTEX_AREA_KINDS", "corner_areas", "vertex_areas", "EdgeTopology", "edges",
+    "boundary_edge_count", "boundary_vertices", "boundary_loops", "euler_characteristic",
+    "angle_defect", "angle_defect_intrinsic", "boundary_geodesic_curvature", "gaussian_curvature",
+    "shapes",
+]

@@ -1,0 +1,133 @@
+"""Validation of triangle-mesh input shared by every curvlib function."""
+
+import numpy as np
+
+__all__ = ["MeshError", "check_mesh"]
+
+
+class MeshError(ValueError):
+    """Raised when a mesh cannot be used; the message names what is wrong.
+
+    A subclass of :class:`ValueError`, so ``except ValueError`` also catches it.
+
+    Examples
+    --------
+    >>> import curvlib
+    >>> try:
+    ...     curvlib.check_mesh([[0, 0, 0]], [[0, 1, 2]])
+    ... except curvlib.MeshError as err:
+    ...     print(err)
+    F references vertex 2 (face 0: [0, 1, 2]), but V has only 1 vertex (valid indices 0..0)
+    """
+
+
+def _some(indices, limit=5):
+    """Format a list of indices for an error message: '3, 7, 9 (and 12 more)'."""
+    indices = [int(i) for i in np.asarray(indices).ravel()]
+    head = ", ".join(str(i) for i in indices[:limit])
+    more = len(indices) - limit
+    return head + (f" (and {more} more)" if more > 0 else "")
+
+
+def _count(n, singular, plural=None):
+    """'1 face', '3 faces', '1 vertex', '2 vertices'."""
+    return f"{n} {singular if n == 1 else (plural or singular + 's')}"
+
+
+def check_mesh(V, F):
+    """Validate a triangle mesh and return it as ``float64`` / ``int64`` arrays.
+
+    Every public curvlib function that takes a mesh calls this first, so bad
+    input fails here, once, with a message that names the problem instead of
+    producing NaNs or a crash deep inside a formula.
+
+    Parameters
+    ----------
+    V : (n, 3) array_like of real numbers
+        Vertex positions.
+    F : (m, 3) array_like of integers
+        Triangles as rows of vertex indices into `V`. The orientation
+        (counter-clockwise seen from outside) defines the normal.
+
+    Returns
+    -------
+    V : (n, 3) float64 ndarray
+        C-contiguous copy (or view) of the vertex positions.
+    F : (m, 3) int64 ndarray
+        C-contiguous copy (or view) of the faces.
+
+    Raises
+    ------
+    MeshError
+        If `V` or `F` has the wrong shape or dtype, is empty, if `V` holds NaN
+        or infinite coordinates, if `F` holds an index that is negative or
+        not smaller than ``len(V)``, or if a face repeats a vertex.
+
+    Notes
+    -----
+    Unreferenced vertices, zero-area faces, duplicate faces, non-manifold
+    configurations and inconsistent orientation are *not* errors here: each
+    function documents what it does with them.
+
+    Examples
+    --------
+    >>> import curvlib
+    >>> V, F = curvlib.check_mesh([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 1, 2]])
+    >>> V.dtype, F.dtype, V.shape, F.shape
+    (dtype('float64'), dtype('int64'), (3, 3), (1, 3))
+    """
+    V = _check_vertices(V)
+    F = _check_faces(F, len(V))
+    return V, F
+
+
+def _check_vertices(V):
+    try:
+        arr = np.asarray(V)
+    except ValueError as err:  # ragged nested lists
+        raise MeshError(f"V must be an (n, 3) array of coordinates; it is ragged ({err})") from None
+    if arr.dtype == object or not (np.issubdtype(arr.dtype, np.integer) or np.issubdtype(arr.dtype, np.floating)):
+        raise MeshError(f"V must hold real numbers; got dtype {arr.dtype}")
+    if arr.ndim != 2 or arr.shape[1] != 3:
+        hint = " (2D points? append a zero z-column: np.c_[V, np.zeros(len(V))])" if arr.ndim == 2 and arr.shape[1] == 2 else ""
+        raise MeshError(f"V must have shape (n, 3); got shape {arr.shape}{hint}")
+    if arr.shape[0] == 0:
+        raise MeshError("V is empty: the mesh has no vertices")
+    arr = np.ascontiguousarray(arr, dtype=np.float64)
+    bad = ~np.isfinite(arr).all(axis=1)
+    if bad.any():
+        idx = np.flatnonzero(bad)
+        raise MeshError(f"V has non-finite (NaN or inf) coordinates at {_count(len(idx), 'vertex', 'vertices')}: {_some(idx)}")
+    return arr
+
+
+def _check_faces(F, n):
+    try:
+        arr = np.asarray(F)
+    except ValueError as err:
+        raise MeshError(f"F must be an (m, 3) array of vertex indices; it is ragged, e.g. mixed triangles and quads ({err})") from None
+    if arr.dtype == bool or not np.issubdtype(arr.dtype, np.integer):
+        if arr.size == 0 and arr.ndim == 1:
+            raise MeshError("F is empty: the mesh has no faces")
+        raise MeshError(f"F must hold integer vertex indices; got dtype {arr.dtype} (use F.astype(np.int64) if the values are whole numbers)")
+    if arr.ndim != 2 or arr.shape[1] != 3:
+        hint = " (quads or polygons? triangulate them first, e.g. with curvlib.as_mesh)" if arr.ndim == 2 and arr.shape[1] > 3 else ""
+        raise MeshError(f"F must have shape (m, 3) (triangles); got shape {arr.shape}{hint}")
+    if arr.shape[0] == 0:
+        raise MeshError("F is empty: the mesh has no faces")
+    arr = np.ascontiguousarray(arr, dtype=np.int64)
+    neg = (arr < 0).any(axis=1)
+    if neg.any():
+        f = int(np.flatnonzero(neg)[0])
+        raise MeshError(f"F has negative vertex indices in {_count(int(neg.sum()), 'face')}, e.g. face {f}: {arr[f].tolist()} (faces {_some(np.flatnonzero(neg))})")
+    high = (arr >= n).any(axis=1)
+    if high.any():
+        f = int(np.flatnonzero(high)[0])
+        worst = int(arr[f].max())
+        raise MeshError(f"F references vertex {worst} (face {f}: {arr[f].tolist()}), but V has only {_count(n, 'vertex', 'vertices')} (valid indices 0..{n - 1})")
+    rep = (arr[:, 0] == arr[:, 1]) | (arr[:, 1] == arr[:, 2]) | (arr[:, 2] == arr[:, 0])
+    if rep.any():
+        f = int(np.flatnonzero(rep)[0])
+        k = int(rep.sum())
+        raise MeshError(f"{_count(k, 'face')} {'repeats' if k == 1 else 'repeat'} a vertex, e.g. face {f}: {arr[f].tolist()} (faces {_some(np.flatnonzero(rep))})")
+    return arr

@@ -1,0 +1,34 @@
+"""Triangle areas."""
+
+import numpy as np
+
+from .check_mesh import check_mesh
+
+__all__ = ["face_areas"]
+
+
+def face_areas(V, F):
+    """Area of every triangle, ``|(v1 - v0) x (v2 - v0)| / 2``.
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+        Vertex positions.
+    F : (m, 3) int array
+        Triangles.
+
+    Returns
+    -------
+    A : (m,) float ndarray
+        Non-negative areas (0 for degenerate faces). Units: length squared.
+
+    Examples
+    --------
+    >>> import numpy as np, curvlib
+    >>> V = np.array([[0., 0, 0], [2, 0, 0], [0, 3, 0]])
+    >>> curvlib.face_areas(V, [[0, 1, 2]])
+    array([3.])
+    """
+    V, F = check_mesh(V, F)
+    P = V[F]
+    return 0.5 * np.linalg.norm(np.cross(P[:, 1] - P[:, 0], P[:, 2] - P[:, 0]), axis=1)

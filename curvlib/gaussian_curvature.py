@@ -1,0 +1,76 @@
+"""Discrete Gaussian curvature from the angle defect."""
+
+import numpy as np
+
+from .angle_defect import angle_defect
+from .check_mesh import MeshError, _some, check_mesh
+from .vertex_areas import vertex_areas
+
+__all__ = ["gaussian_curvature"]
+
+
+def gaussian_curvature(V, F, *, integrated=False, area="mixed"):
+    """Gaussian curvature K at every vertex from the angle defect (5.17).
+
+    Integrated (``integrated=True``): the angle defect ``2 pi - sum(theta)``,
+    dimensionless, the integral of K over the vertex's dual cell. Pointwise
+    (default): the defect divided by the vertex area, in 1/length^2. The sign
+    does not depend on the orientation: positive at convex vertices,
+    negative at saddles; a sphere of radius R gives about 1/R^2.
+
+    Boundary vertices get 0 (their turning angle is
+    :func:`boundary_geodesic_curvature`), as do unreferenced vertices.
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+        Vertex positions.
+    F : (m, 3) int array
+        Triangles.
+    integrated : bool, optional
+        Return the integrated value (angle defect) instead of the pointwise one.
+    area : {"mixed", "barycentric", "circumcentric"}, optional
+        Dual cell for the pointwise value; see :func:`vertex_areas`.
+
+    Returns
+    -------
+    K : (n,) float ndarray
+        One entry per input vertex.
+
+    Raises
+    ------
+    MeshError
+        For a pointwise value at a referenced vertex whose dual cell has zero
+        or negative area (all its faces degenerate, or a circumcentric cell on
+        an obtuse mesh); the integrated value is always defined.
+
+    See Also
+    --------
+    angle_defect, vertex_areas
+
+    Examples
+    --------
+    >>> import numpy as np, curvlib
+    >>> s = curvlib.shapes.icosphere(4, radius=2.0)
+    >>> K = curvlib.gaussian_curvature(s.V, s.F)
+    >>> bool(np.allclose(K, s.K, rtol=0.02))       # exact value 1/R^2 = 0.25
+    True
+    >>> total = curvlib.gaussian_curvature(s.V, s.F, integrated=True).sum()
+    >>> bool(abs(total - 4 * np.pi) < 1e-10)        # Gauss-Bonnet
+    True
+    """
+    V, F = check_mesh(V, F)
+    defect = angle_defect(V, F)
+    if integrated:
+        return defect
+    A = vertex_areas(V, F, kind=area)
+    referenced = np.bincount(F.ravel(), minlength=len(V)) > 0
+    bad = referenced & ~(A > 0)
+    if bad.any():
+        raise MeshError(
+            f"vertices {_some(np.flatnonzero(bad))} have a {area} dual cell of area <= 0, "
+            "so their pointwise curvature is undefined (use integrated=True, or area='mixed')"
+        )
+    K = np.zeros(len(V))
+    K[referenced] = defect[referenced] / A[referenced]
+    return K

@@ -1,0 +1,111 @@
+"""Areas of the dual cells around vertices: mixed, barycentric, circumcentric."""
+
+import numpy as np
+
+from . import _tol
+from .check_mesh import MeshError, check_mesh
+
+__all__ = ["vertex_areas", "corner_areas", "VERTEX_AREA_KINDS"]
+
+#: The kinds of dual cell :func:`vertex_areas` knows.
+VERTEX_AREA_KINDS = ("mixed", "barycentric", "circumcentric")
+
+
+def corner_areas(V, F, kind="mixed"):
+    """Share of each triangle's area given to each of its corners.
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+        Vertex positions.
+    F : (m, 3) int array
+        Triangles.
+    kind : {"mixed", "barycentric", "circumcentric"}, optional
+        ``"barycentric"``: a third of the area to each corner.
+        ``"circumcentric"``: the part of the Voronoi cell of the corner inside
+        the triangle, ``(|e_ij|^2 cot k + |e_ik|^2 cot j) / 8``; negative at the
+        acute corners of an obtuse triangle, whose circumcentre lies outside it.
+        ``"mixed"`` (default; Meyer, Desbrun, Schröder & Barr 2003): the
+        circumcentric share for non-obtuse triangles; for an obtuse triangle,
+        half its area to the obtuse corner and a quarter to each other corner.
+
+    Returns
+    -------
+    C : (m, 3) float ndarray
+        ``C[f, i]`` belongs to vertex ``F[f, i]``. Each row sums to the face
+        area (up to rounding). Degenerate faces (zero area, see
+        :mod:`curvlib._tol`) give 0 to every corner, for every kind.
+
+    Examples
+    --------
+    >>> import numpy as np, curvlib
+    >>> V = np.array([[0., 0, 0], [4, 0, 0], [2, 1, 0]])   # obtuse at vertex 2
+    >>> curvlib.corner_areas(V, [[0, 1, 2]], "mixed")
+    array([[0.5, 0.5, 1. ]])
+    >>> curvlib.corner_areas(V, [[0, 1, 2]], "circumcentric").round(4)
+    array([[-0.25, -0.25,  2.5 ]])
+    """
+    if kind not in VERTEX_AREA_KINDS:
+        raise MeshError(f"unknown vertex area kind {kind!r}; choose one of {', '.join(VERTEX_AREA_KINDS)}")
+    V, F = check_mesh(V, F)
+    P = V[F]
+    a = np.roll(P, -1, axis=1) - P  # edge from corner i to i+1
+    b = np.roll(P, -2, axis=1) - P  # edge from corner i to i+2
+    dot = np.einsum("fij,fij->fi", a, b)  # dot[f, i] = |a||b| cos(theta_i)
+    cross2 = np.linalg.norm(np.cross(P[:, 1] - P[:, 0], P[:, 2] - P[:, 0]), axis=1)  # 2 * area
+    area = 0.5 * cross2
+    l_sq = np.einsum("fij,fij->fi", a, a)  # |e_{i,i+1}|^2
+    scale = np.max(l_sq, axis=1)
+    degenerate = cross2 <= _tol.DEGENERATE * scale
+    if kind == "barycentric":
+        C = np.repeat(area[:, None] / 3.0, 3, axis=1)
+    else:
+        safe = np.where(degenerate, 1.0, cross2)
+        cot = dot / safe[:, None]  # cot of the angle at each corner
+        # corner i: edge (i, i+1) has the opposite angle at i+2, edge (i, i+2) at i+1
+        C = (l_sq * np.roll(cot, -2, axis=1) + np.roll(l_sq, -2, axis=1) * np.roll(cot, -1, axis=1)) / 8.0
+        if kind == "mixed":
+            obtuse = dot < 0
+            any_obtuse = obtuse.any(axis=1)
+            fallback = np.where(obtuse, area[:, None] / 2.0, area[:, None] / 4.0)
+            C = np.where(any_obtuse[:, None], fallback, C)
+    C[degenerate] = 0.0
+    return C
+
+
+def vertex_areas(V, F, kind="mixed"):
+    """Area of the dual cell of every vertex.
+
+    The pointwise curvatures of curvlib are integrated curvatures divided by
+    these areas (see the conventions page of the book).
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+        Vertex positions.
+    F : (m, 3) int array
+        Triangles.
+    kind : {"mixed", "barycentric", "circumcentric"}, optional
+        The dual cell; see :func:`corner_areas`. ``"mixed"`` (default) is
+        always positive on non-degenerate meshes and sums to the total area.
+        ``"circumcentric"`` (the Voronoi cell of (5.17)) can be negative near
+        obtuse triangles.
+
+    Returns
+    -------
+    A : (n,) float ndarray
+        One entry per input vertex; 0 at vertices no face references. The
+        entries sum to the total area of the mesh, for every kind.
+
+    Examples
+    --------
+    >>> import numpy as np, curvlib
+    >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0], [5, 5, 5]])  # vertex 3 unused
+    >>> curvlib.vertex_areas(V, [[0, 1, 2]], kind="barycentric").round(4)
+    array([0.1667, 0.1667, 0.1667, 0.    ])
+    >>> float(curvlib.vertex_areas(V, [[0, 1, 2]]).sum())
+    0.5
+    """
+    V, F = check_mesh(V, F)
+    C = corner_areas(V, F, kind)
+    return np.bincount(F.ravel(), weights=C.ravel(), minlength=len(V))
