@@ -88,11 +88,11 @@ def _check_vertices(V):
         raise MeshError(f"V must be an (n, 3) array of coordinates; it is ragged ({err})") from None
     if arr.dtype == object or not (np.issubdtype(arr.dtype, np.integer) or np.issubdtype(arr.dtype, np.floating)):
         raise MeshError(f"V must hold real numbers; got dtype {arr.dtype}")
+    if arr.size == 0 and (arr.ndim == 1 or (arr.ndim == 2 and arr.shape[1] == 3)):
+        raise MeshError("V is empty: the mesh has no vertices")
     if arr.ndim != 2 or arr.shape[1] != 3:
         hint = " (2D points? append a zero z-column: np.c_[V, np.zeros(len(V))])" if arr.ndim == 2 and arr.shape[1] == 2 else ""
         raise MeshError(f"V must have shape (n, 3); got shape {arr.shape}{hint}")
-    if arr.shape[0] == 0:
-        raise MeshError("V is empty: the mesh has no vertices")
     arr = np.ascontiguousarray(arr, dtype=np.float64)
     bad = ~np.isfinite(arr).all(axis=1)
     if bad.any():
@@ -107,7 +107,7 @@ def _check_faces(F, n):
     except ValueError as err:
         raise MeshError(f"F must be an (m, 3) array of vertex indices; it is ragged, e.g. mixed triangles and quads ({err})") from None
     if arr.dtype == bool or not np.issubdtype(arr.dtype, np.integer):
-        if arr.size == 0 and arr.ndim == 1:
+        if arr.size == 0 and (arr.ndim == 1 or (arr.ndim == 2 and arr.shape[1] == 3)):
             raise MeshError("F is empty: the mesh has no faces")
         raise MeshError(f"F must hold integer vertex indices; got dtype {arr.dtype} (use F.astype(np.int64) if the values are whole numbers)")
     if arr.ndim != 2 or arr.shape[1] != 3:

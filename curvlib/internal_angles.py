@@ -85,9 +85,12 @@ def internal_angles_intrinsic(l_sq):
         bad = np.flatnonzero(~np.isfinite(l_sq).all(axis=1) | (l_sq < 0).any(axis=1))
         raise MeshError(f"l_sq must hold finite non-negative squared lengths; faces {bad[:5].tolist()} do not")
     area4 = 4.0 * _heron_area(np.sqrt(l_sq))
-    a2, b2, c2 = l_sq[:, 0:1], l_sq[:, 1:2], l_sq[:, 2:3]
-    # the column order (a, b, c) -> opposite corners 0, 1, 2
-    adj = np.hstack([b2 + c2 - a2, c2 + a2 - b2, a2 + b2 - c2])
+    # corner i: adj = x + y - z with z = l_sq[:, i] (opposite side), x, y the other two.
+    # Subtract z from the larger of x, y first: when that difference cancels it is
+    # exact (Sterbenz), so a needle's near-right angles keep their O(eps) accuracy
+    # ((x + y) - z would round the small side away and break the sum pi).
+    x, y = np.roll(l_sq, -1, axis=1), np.roll(l_sq, -2, axis=1)
+    adj = (np.maximum(x, y) - l_sq) + np.minimum(x, y)
     return np.arctan2(area4[:, None], adj)
 
 
