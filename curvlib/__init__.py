@@ -42,3 +42,12 @@ __all__ = [
     "angle_defect", "angle_defect_intrinsic", "boundary_geodesic_curvature", "gaussian_curvature",
     "shapes",
 ]
+
+
+def __getattr__(name):
+    """Import :mod:`curvlib.smooth` (sympy) on first use of ``curvlib.smooth``."""
+    if name == "smooth":
+        import importlib
+
+        return importlib.import_module(".smooth", __name__)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

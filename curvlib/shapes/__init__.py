@@ -10,6 +10,7 @@ from ._exact_mesh import ExactMesh
 from .icosphere import icosphere
 from .spherical_cap import spherical_cap
 from .torus import grid_faces, torus
+from .sample import sample
 from .voxel_surface import holed_plate, voxel_surface
 
-__all__ = ["ExactMesh", "icosphere", "torus", "spherical_cap", "grid_faces", "voxel_surface", "holed_plate"]
+__all__ = ["ExactMesh", "icosphere", "torus", "spherical_cap", "grid_faces", "voxel_surface", "holed_plate", "sample"]

@@ -1,0 +1,39 @@
+"""Symbolic differential geometry of parametric surfaces (sympy).
+
+``import curvlib`` does not import this package (sympy is slow to import);
+use ``import curvlib.smooth`` or ``from curvlib import smooth``.
+
+Contents, by topic:
+
+- surfaces: :class:`ParametricSurface`, :func:`graph`, :func:`surface_of_revolution`,
+  and the :mod:`~curvlib.smooth.catalogue` of classical surfaces;
+- differentials (§5.2): :func:`differential`, :func:`differential_along_curve`,
+  :func:`gauss_map_differential`;
+- geodesic circles (5.9), (5.10): :func:`geodesic_circle`,
+  :func:`geodesic_circle_series`, :func:`jacobi_series`,
+  :func:`geodesic_circle_of_revolution`, :func:`curvature_from_circumference`,
+  :func:`curvature_from_area`;
+- Gauss–Bonnet (5.11), (5.16): :func:`total_gaussian_curvature`,
+  :func:`total_geodesic_curvature`.
+
+All curvatures follow curvlib's convention: ``II(a, b) = a . dn(b)`` (no
+minus sign), outward normals on closed surfaces, sphere positive,
+``H = (kmin + kmax) / 2``, ``kmin <= kmax``.
+"""
+
+from .parametric_surface import ParametricSurface, graph, surface_of_revolution
+from . import catalogue
+from .differential import differential, differential_along_curve, gauss_map_differential
+from .geodesic_circle import (
+    curvature_from_area, curvature_from_circumference, geodesic_circle, geodesic_circle_of_revolution,
+    geodesic_circle_series, jacobi_series,
+)
+from .gauss_bonnet import total_gaussian_curvature, total_geodesic_curvature, Integral
+
+__all__ = [
+    "ParametricSurface", "graph", "surface_of_revolution", "catalogue",
+    "differential", "differential_along_curve", "gauss_map_differential",
+    "geodesic_circle", "geodesic_circle_series", "jacobi_series", "geodesic_circle_of_revolution",
+    "curvature_from_circumference", "curvature_from_area",
+    "total_gaussian_curvature", "total_geodesic_curvature", "Integral",
+]

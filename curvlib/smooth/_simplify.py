@@ -1,0 +1,79 @@
+"""Simplification helpers shared by :mod:`curvlib.smooth` (private)."""
+
+import sympy as sp
+
+__all__ = ["tidy", "sqrt_of", "drop_abs"]
+
+
+def drop_abs(expr, positive=()):
+    """Replace ``Abs(h)`` by ``h`` for every `h` in `positive` (and ``Abs(-h)`` too).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from curvlib.smooth._simplify import drop_abs
+    >>> u = sp.Symbol("u", real=True)
+    >>> drop_abs(sp.sqrt(sp.sin(u) ** 2) / 2, [sp.sin(u)])
+    sin(u)/2
+    """
+    expr = sp.sympify(expr)
+    if not positive or not expr.has(sp.Abs):
+        return expr
+    reps = {}
+    for h in positive:
+        h = sp.sympify(h)
+        reps[sp.Abs(h)] = h
+        reps[sp.Abs(-h)] = h
+        reps[sp.Abs(sp.expand(h))] = h
+    return expr.xreplace(reps)
+
+
+def sqrt_of(expr, positive=()):
+    """Square root of a non-negative expression, pulling out squared factors.
+
+    ``sqrt(q**2 * p)`` becomes ``Abs(q) * sqrt(p)``; the absolute value is
+    dropped for factors listed in `positive` and for those sympy knows to be
+    positive. Correct wherever `expr` is non-negative.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from curvlib.smooth._simplify import sqrt_of
+    >>> R = sp.Symbol("R", positive=True); u = sp.Symbol("u", real=True)
+    >>> sqrt_of(R**4 * sp.sin(u)**2, [sp.sin(u)])
+    R**2*sin(u)
+    """
+    expr = sp.factor(sp.cancel(sp.sympify(expr)))
+    if expr == 0:
+        return sp.Integer(0)
+    num, den = sp.fraction(expr)
+    out = sp.Integer(1)
+    for part, sign in ((num, 1), (den, -1)):
+        outside, inside = sp.Integer(1), sp.Integer(1)
+        for f in sp.Mul.make_args(part):
+            base, e = f.as_base_exp()
+            if e.is_Integer and e >= 2:
+                outside *= sp.Abs(base) ** (e // 2)
+                if e % 2:
+                    inside *= base
+            else:
+                inside *= f
+        out *= (outside * sp.sqrt(inside)) ** sign
+    return drop_abs(out, positive)
+
+
+def tidy(expr, positive=()):
+    """Simplify `expr` (``sympy.simplify``), then drop ``Abs`` of the known-positive factors.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from curvlib.smooth._simplify import tidy
+    >>> u = sp.Symbol("u", real=True)
+    >>> tidy(sp.sin(u)**2 + sp.cos(u)**2)
+    1
+    """
+    expr = drop_abs(sp.sympify(expr), positive)
+    if expr.is_number or expr.is_Symbol:
+        return expr
+    return drop_abs(sp.simplify(expr), positive)
