@@ -1,0 +1,73 @@
+# curvlib: two commands suffice on a fresh Debian machine.
+#   make book   set everything up, build the book, print where it is
+#   make test   set everything up, run every test (library, doctests, strict book build, browser)
+SHELL := /bin/bash
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+
+# headless rendering: VTK through EGL (Mesa llvmpipe), no X server; static pyvista output
+export VTK_DEFAULT_OPENGL_WINDOW := vtkEGLRenderWindow
+export PYVISTA_OFF_SCREEN := true
+export PYVISTA_JUPYTER_BACKEND := static
+export MPLBACKEND := Agg
+export PYDEVD_DISABLE_FILE_VALIDATION := 1
+export PIP_DISABLE_PIP_VERSION_CHECK := 1
+
+.PHONY: book test setup setup-test vendor test-lib test-book serve student clean freeze help
+
+help:
+	@echo "make book   build the book into _build/html (sets everything up first)"
+	@echo "make test   run every test: library, doctests, strict book build, browser"
+	@echo "make test-lib   only the library tests and doctests (fast)"
+	@echo "make serve  serve _build/html on http://127.0.0.1:8000"
+	@echo "make clean  remove _build, _vendor (keeps .venv and node_modules)"
+
+$(VENV)/.system-book: scripts/install-system-packages.sh
+	bash scripts/install-system-packages.sh book
+	mkdir -p $(VENV) && touch $@
+
+$(VENV)/.system-test: scripts/install-system-packages.sh
+	bash scripts/install-system-packages.sh test
+	mkdir -p $(VENV) && touch $@ $(VENV)/.system-book
+
+$(BIN)/python:
+	$(PYTHON) -m venv $(VENV)
+
+$(VENV)/.installed: requirements.txt pyproject.toml | $(BIN)/python
+	$(BIN)/python -m pip install -q --upgrade "pip>=24"
+	$(BIN)/python -m pip install -q -r requirements.txt
+	$(BIN)/python -m pip install -q --no-deps --no-build-isolation -e .
+	touch $@
+
+node_modules/.installed: package.json package-lock.json
+	npm ci --ignore-scripts --no-audit --no-fund --loglevel=error
+	touch $@
+
+_vendor/.stamp: node_modules/.installed scripts/vendor_assets.py
+	$(BIN)/python scripts/vendor_assets.py
+
+setup: $(VENV)/.system-book $(VENV)/.installed _vendor/.stamp
+setup-test: $(VENV)/.system-test setup
+
+vendor: _vendor/.stamp
+
+book: setup
+	$(BIN)/python scripts/build_book.py
+
+test: setup-test
+	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python -m pytest
+
+test-lib: setup
+	$(BIN)/python -m pytest -m "not book"
+
+serve:
+	$(BIN)/python -m http.server --directory _build/html --bind 127.0.0.1 8000
+
+freeze: | $(BIN)/python
+	$(BIN)/python -m pip install -q -r requirements.in
+	{ head -n 2 requirements.txt; $(BIN)/python -m pip freeze --exclude-editable | grep -v '^curvlib'; } > requirements.txt.new
+	mv requirements.txt.new requirements.txt
+
+clean:
+	rm -rf _build _vendor .pytest_cache

@@ -1,0 +1,73 @@
+# Jupyter Book 1.x configuration for the curvlib companion to Chapter 5.
+title: "Curvature of surfaces: the executable companion"
+author: curvlib developers
+copyright: "2026"
+logo: ""
+only_build_toc_files: true
+exclude_patterns: [_build, book/_ext, ".*", "**/.*", .venv, node_modules, _vendor, curvlib, tests, benchmarks, scripts, README.md, "**.ipynb_checkpoints"]
+
+execute:
+  execute_notebooks: cache
+  cache: _build/.jupyter_cache
+  timeout: 300
+  # strict: a cell error or anything a cell writes to stderr (a Python warning,
+  # a VTK message) becomes a Sphinx warning, and `-W` turns it into a failure
+  raise_on_error: true
+  stderr_output: warn
+  allow_errors: false
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - dollarmath
+    - colon_fence
+    - deflist
+    - substitution
+    - html_image
+
+bibtex_bibfiles:
+  - book/references.bib
+
+html:
+  use_repository_button: false
+  use_download_button: true
+  home_page_in_navbar: true
+
+latex:
+  latex_documents:
+    targetname: book.tex
+
+sphinx:
+  local_extensions:
+    curvlib_book: book/_ext
+  extra_extensions:
+    - sphinx_proof
+    - sphinx_exercise
+  config:
+    html_context:
+      default_mode: auto
+    html_theme_options:
+      use_download_button: true
+      show_toc_level: 2
+    # vendored browser assets (MathJax 3, RequireJS, ipywidgets manager) so that
+    # the book renders with no network; `make vendor` fills _vendor/
+    html_static_path: [_vendor, book/_static]
+    html_css_files: [curvlib.css]
+    mathjax_path: mathjax/tex-svg-full.js
+    nb_ipywidgets_js:
+      require.min.js: {}
+      html-manager/embed-amd.js: {}
+    mathjax3_config:
+      tex:
+        tags: ams
+        macros:
+          R: "\\mathbb{R}"
+          II: "\\mathrm{I\\!I}"
+          n: "\\mathbf{n}"
+    nb_render_markdown_format: myst
+    nb_merge_streams: true
+    html_extra_path: [_build/.views]
+    bibtex_reference_style: author_year
+    numfig: true
+    math_numfig: true
+    math_eqref_format: "({number})"

@@ -1,0 +1,56 @@
+"""Fixtures for the book tests: a strict build, and a headless Chromium."""
+
+import os
+import pathlib
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+HTML = ROOT / "_build" / "html"
+SHOTS = ROOT / "_build" / "screenshots"
+
+
+@pytest.fixture(scope="session")
+def built_book():
+    """Build the whole book strictly once per test session (scripts/build_book.py).
+
+    Set CURVLIB_REUSE_BOOK=1 to test an existing _build/html without rebuilding
+    (handy while working on the browser checks; never set in CI).
+    """
+    if os.environ.get("CURVLIB_REUSE_BOOK") == "1" and (HTML / "index.html").exists():
+        return HTML
+    proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "build_book.py")], cwd=ROOT,
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if proc.returncode:
+        pytest.fail("strict book build failed:\n" + proc.stdout[-20000:], pytrace=False)
+    return HTML
+
+
+def chromium_path():
+    for name in ("chromium", "chromium-browser", "google-chrome"):
+        path = shutil.which(name)
+        if path:
+            return path
+    return None
+
+
+@pytest.fixture(scope="session")
+def browser(tmp_path_factory):
+    """Headless Debian Chromium driven by Playwright (never a downloaded browser)."""
+    from playwright.sync_api import sync_playwright
+
+    exe = chromium_path()
+    if exe is None:
+        pytest.fail("Chromium is not installed: run `make test`, which installs it", pytrace=False)
+    profile = tmp_path_factory.mktemp("chromium-profile")
+    args = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+            "--disable-background-networking", "--disable-component-update", "--disable-sync",
+            "--allow-file-access-from-files", "--use-gl=swiftshader", "--enable-unsafe-swiftshader"]
+    with sync_playwright() as p:
+        context = p.chromium.launch_persistent_context(str(profile), executable_path=exe, headless=True,
+                                                       args=args, viewport={"width": 1200, "height": 900})
+        yield context
+        context.close()
