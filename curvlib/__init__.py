@@ -32,6 +32,17 @@ from .gaussian_curvature import gaussian_curvature
 # meshes with exact curvature
 from . import shapes
 
+# discrete core (§5.5.1, §5.7.2)
+from .face_normals import face_normals
+from .vertex_normals import VERTEX_NORMAL_WEIGHTINGS, vertex_normals
+from .cotan_laplacian import cotan_laplacian, cotan_laplacian_intrinsic
+from .mass_matrix import MASS_MATRIX_KINDS, mass_matrix
+from .mean_curvature_normal import mean_curvature_normal
+from .dihedral_angles import dihedral_angles
+from .mean_curvature import MEAN_CURVATURE_METHODS, mean_curvature
+from .orientation_consistent import MisorientedEdges, misoriented_edges, orientation_consistent
+from .oriented_faces import oriented_faces
+
 __version__ = "0.1.0"
 
 __all__ = [
@@ -41,6 +52,9 @@ __all__ = [
     "boundary_edge_count", "boundary_vertices", "boundary_loops", "euler_characteristic",
     "angle_defect", "angle_defect_intrinsic", "boundary_geodesic_curvature", "gaussian_curvature",
     "shapes",
+    "face_normals", "VERTEX_NORMAL_WEIGHTINGS", "vertex_normals", "cotan_laplacian", "cotan_laplacian_intrinsic",
+    "MASS_MATRIX_KINDS", "mass_matrix", "mean_curvature_normal", "dihedral_angles", "MEAN_CURVATURE_METHODS", "mean_curvature",
+    "MisorientedEdges", "misoriented_edges", "orientation_consistent", "oriented_faces",
 ]
 
 

@@ -1,0 +1,132 @@
+"""Discrete mean curvature at the vertices: cotangent (area gradient) or dihedral (edge) formula."""
+
+import numpy as np
+
+from .check_mesh import MeshError, _some, check_mesh
+from .dihedral_angles import dihedral_angles
+from .edges import edges
+from .mean_curvature_normal import mean_curvature_normal
+from .orientation_consistent import misoriented_edges
+from .vertex_areas import vertex_areas
+from .vertex_normals import vertex_normals
+
+__all__ = ["mean_curvature", "MEAN_CURVATURE_METHODS"]
+
+#: The methods :func:`mean_curvature` knows.
+MEAN_CURVATURE_METHODS = ("cotan", "dihedral")
+
+
+def mean_curvature(V, F, *, method="cotan", integrated=False, area="mixed"):
+    """Mean curvature H at every vertex, ``H = (kmin + kmax) / 2``.
+
+    Sign convention: positive where the surface is convex with respect to
+    the faces' right-hand normals, so a sphere with outward normals has
+    ``H = 1/R``; reversing every face negates H. Scaling the mesh by s
+    scales the pointwise H by 1/s and the integrated H by s.
+
+    ``method="cotan"`` (default, §5.7.2 / Proposition 5.7): the area
+    gradient ``-(L V)_i`` (:func:`mean_curvature_normal`, ``~ 2 H n A_i``)
+    projected on the Max vertex normal n_i (:func:`vertex_normals`):
+    integrated ``(-(L V)_i . n_i) / 2``, pointwise that divided by the
+    vertex area ``A_i`` (errata 4: the 1/2 is not optional). With mixed
+    areas this is exact (to rounding) at every vertex of a mesh inscribed in
+    a sphere whose triangles are not obtuse: there the mixed area is the
+    Voronoi area ``sum_j w_j |p - q_j|^2 / 4`` and ``(p - q_j) . n =
+    |p - q_j|^2 / (2R)``.
+
+    ``method="dihedral"`` (Steiner / normal-cycle formula the chapter
+    alludes to): every edge carries the integrated mean curvature
+    ``l_e theta_e / 2`` (:func:`dihedral_angles`), shared equally by its two
+    end points: integrated ``sum_{e at i} l_e theta_e / 4``; pointwise
+    divided by ``A_i``. Converges on regular meshes only to about a few
+    per cent on a sphere (it sees the bending of the edges, not the
+    vertex's position).
+
+    Boundary vertices get one-sided values: "cotan" projects the true area
+    gradient (whose tangential part pulls the boundary inward) on the
+    normal, so a flat patch gives 0 up to rounding at the boundary too;
+    "dihedral" has no contribution from boundary edges. Neither is the H of
+    a surface continued past the boundary. Unreferenced vertices get 0.
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+        Vertex positions.
+    F : (m, 3) int array
+        Triangles, consistently oriented (the orientation sets the sign).
+    method : {"cotan", "dihedral"}, optional
+        See above.
+    integrated : bool, optional
+        Return the integral of H over each vertex's dual cell (units of
+        length) instead of the pointwise value (1/length).
+    area : {"mixed", "barycentric", "circumcentric"}, optional
+        The dual cell for the pointwise value (:func:`vertex_areas`).
+
+    Returns
+    -------
+    H : (n,) float ndarray
+        One value per input vertex.
+
+    Raises
+    ------
+    MeshError
+        If the faces are not consistently oriented (names the edges; repair
+        with :func:`oriented_faces`: H has no sign otherwise); for a
+        pointwise value at a referenced vertex whose dual cell has zero or
+        negative area (all its faces degenerate, or a circumcentric cell);
+        for an unknown `method`.
+
+    See Also
+    --------
+    mean_curvature_normal, dihedral_angles, gaussian_curvature,
+    principal_curvatures_from_hk
+
+    References
+    ----------
+    .. [1] Chapter 5, §5.5.1 and §5.7.2.
+    .. [2] M. Meyer, M. Desbrun, P. Schröder, A. Barr, "Discrete
+       differential-geometry operators for triangulated 2-manifolds", 2003.
+
+    Examples
+    --------
+    >>> import numpy as np, curvlib
+    >>> s = curvlib.shapes.icosphere(3, radius=2.0)
+    >>> H = curvlib.mean_curvature(s.V, s.F)
+    >>> bool(np.allclose(H, 0.5, rtol=1e-12))              # exact on the sphere
+    True
+    >>> total = curvlib.mean_curvature(s.V, s.F, method="dihedral", integrated=True).sum()
+    >>> round(float(total / (4 * np.pi * 2.0)), 3)         # int H dA = 4 pi R
+    0.998
+    """
+    if method not in MEAN_CURVATURE_METHODS:
+        raise MeshError(f"unknown mean curvature method {method!r}; choose one of {', '.join(MEAN_CURVATURE_METHODS)}")
+    V, F = check_mesh(V, F)
+    bad = misoriented_edges(F)
+    if len(bad.edge):
+        raise MeshError(
+            f"the faces are not consistently oriented: {len(bad.edge)} edge(s) are traversed in the same "
+            f"direction by both their faces, e.g. edge {bad.E[0].tolist()} of faces {bad.faces[0].tolist()} "
+            f"(faces {_some(np.unique(bad.faces))}); mean curvature has no sign there. "
+            "Fix with F = curvlib.oriented_faces(F, V)"
+        )
+    n = len(V)
+    if method == "cotan":
+        N = vertex_normals(V, F, weighting="max")
+        Hint = 0.5 * np.einsum("ij,ij->i", mean_curvature_normal(V, F), N)
+    else:
+        E = edges(F).E
+        w = 0.25 * np.linalg.norm(V[E[:, 1]] - V[E[:, 0]], axis=1) * dihedral_angles(V, F)
+        Hint = np.bincount(E[:, 0], weights=w, minlength=n) + np.bincount(E[:, 1], weights=w, minlength=n)
+    if integrated:
+        return Hint
+    A = vertex_areas(V, F, kind=area)
+    referenced = np.bincount(F.ravel(), minlength=n) > 0
+    zero = referenced & ~(A > 0)
+    if zero.any():
+        raise MeshError(
+            f"vertices {_some(np.flatnonzero(zero))} have a {area} dual cell of area <= 0, "
+            "so their pointwise mean curvature is undefined (use integrated=True, or area='mixed')"
+        )
+    H = np.zeros(n)
+    H[referenced] = Hint[referenced] / A[referenced]
+    return H

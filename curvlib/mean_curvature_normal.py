@@ -1,0 +1,70 @@
+"""The integrated mean curvature normal: the gradient of total area (Proposition 5.7)."""
+
+import numpy as np
+
+from .check_mesh import check_mesh
+from .cotan_laplacian import cotan_laplacian
+
+__all__ = ["mean_curvature_normal"]
+
+
+def mean_curvature_normal(V, F):
+    """Gradient of the total surface area with respect to every vertex, ``-(L @ V)``.
+
+    Proposition 5.7 / equation (5.22): ``grad_p A = 1/2 sum_j (cot a_j + cot
+    b_j) (p - q_j)``, with L the :func:`cotan_laplacian`. This is an
+    *integrated* quantity (units of length): at an interior vertex it
+    approximates ``2 H n A_p``, the mean curvature normal ``2 H n``
+    integrated over the vertex's dual cell (conventions: sphere positive
+    with outward normals, ``H = (kmin + kmax) / 2``, hence the 2; errata 4).
+    Divide by ``2 * vertex_areas`` for the pointwise ``H n``. It does not
+    depend on the orientation of the faces. On a convex surface it points
+    outward (pushing a vertex out increases the area); mean curvature flow
+    moves the vertices along ``-grad A``.
+
+    At a boundary vertex it is the exact area gradient too, which has a
+    tangential part (pulling the boundary inward) besides the one-sided
+    normal part; :func:`mean_curvature` keeps only the normal component.
+    Degenerate faces contribute 0, duplicate faces count twice, unreferenced
+    vertices get 0 (as in :func:`cotan_laplacian`).
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+        Vertex positions.
+    F : (m, 3) int array
+        Triangles.
+
+    Returns
+    -------
+    HN : (n, 3) float ndarray
+        ``HN[i] = grad_{V[i]} sum(face_areas(V, F))``.
+
+    See Also
+    --------
+    mean_curvature, cotan_laplacian
+
+    References
+    ----------
+    .. [1] Chapter 5, §5.7.2, Proposition 5.7.
+
+    Examples
+    --------
+    On a sphere of radius R the vector is ``2 (1/R) n`` times the vertex area:
+
+    >>> import numpy as np, curvlib
+    >>> s = curvlib.shapes.icosphere(3, radius=2.0)
+    >>> HN = curvlib.mean_curvature_normal(s.V, s.F)
+    >>> A = curvlib.vertex_areas(s.V, s.F)
+    >>> H = np.einsum("ij,ij->i", HN, s.N) / (2 * A)
+    >>> bool(np.allclose(H, 1 / 2.0, rtol=1e-12))        # exact: see mean_curvature
+    True
+    """
+    V, F = check_mesh(V, F)
+    L = cotan_laplacian(V, F).tocoo()
+    off = L.row != L.col
+    i, j, w = L.row[off], L.col[off], L.data[off]
+    # sum_j w_ij (V_i - V_j) equals -(L V)_i, but differences first avoid the
+    # cancellation of |V| ~ R down to |L V| ~ h^2 / R (error eps R / h, not eps R^2 / h^2)
+    d = w[:, None] * (V[i] - V[j])
+    return np.stack([np.bincount(i, weights=d[:, k], minlength=len(V)) for k in range(3)], axis=1)

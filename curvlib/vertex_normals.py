@@ -1,0 +1,104 @@
+"""Unit normals at the vertices of a triangle mesh, four weightings."""
+
+import numpy as np
+
+from ._degenerate import degenerate_faces
+from .check_mesh import MeshError, check_mesh
+
+__all__ = ["vertex_normals", "VERTEX_NORMAL_WEIGHTINGS"]
+
+#: The weightings :func:`vertex_normals` knows.
+VERTEX_NORMAL_WEIGHTINGS = ("area", "angle", "max", "uniform")
+
+
+def vertex_normals(V, F, weighting="area"):
+    """Unit normal at every vertex: a weighted average of the incident face normals.
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+        Vertex positions.
+    F : (m, 3) int array
+        Triangles; their right-hand normals (:func:`face_normals`) set the side.
+    weighting : {"area", "angle", "max", "uniform"}, optional
+        Weight of the unit normal of face f at its corner at vertex i:
+
+        - ``"area"`` (default): the area of f (the sum of the unnormalised
+          normals ``(v1 - v0) x (v2 - v0)``).
+        - ``"angle"``: the interior angle of f at i (Thürmer & Wüthrich 1998).
+        - ``"max"`` (Max 1999): the face normal ``a x b`` built from the two
+          edge vectors a, b of f at i, divided by ``|a|^2 |b|^2``, i.e. weight
+          ``sin(theta) / (|a| |b|)``. Exact (to rounding) at a vertex whose
+          neighbours lie on a sphere through it, e.g. every vertex of
+          :func:`curvlib.shapes.icosphere`; trimesh2 uses it for
+          Rusinkiewicz's estimator.
+        - ``"uniform"``: 1.
+
+    Returns
+    -------
+    N : (n, 3) float ndarray
+        Unit normals. The zero vector (never NaN) where no normal is defined:
+        at vertices referenced by no face, at vertices all of whose faces are
+        degenerate (degenerate faces are skipped by every weighting), and
+        where the weighted normals cancel (e.g. a face and its reversed
+        duplicate), up to a relative 1e-14 of the summed weights.
+
+    Raises
+    ------
+    MeshError
+        If `weighting` is not one of the four.
+
+    Notes
+    -----
+    At a boundary vertex the average is over the faces there are (one-sided).
+    On an inconsistently oriented mesh (see :func:`orientation_consistent`)
+    the face normals disagree and their average means nothing; orient the
+    faces first with :func:`oriented_faces`.
+
+    References
+    ----------
+    .. [1] N. Max, "Weights for computing vertex normals from facet normals",
+       Journal of Graphics Tools 4(2), 1999.
+
+    Examples
+    --------
+    >>> import numpy as np, curvlib
+    >>> s = curvlib.shapes.icosphere(2)
+    >>> N = curvlib.vertex_normals(s.V, s.F, weighting="max")
+    >>> bool(np.abs(N - s.N).max() < 1e-14)       # exact on a sphere
+    True
+    >>> bool(np.abs(curvlib.vertex_normals(s.V, s.F) - s.N).max() < 1e-14)
+    False
+    """
+    if weighting not in VERTEX_NORMAL_WEIGHTINGS:
+        raise MeshError(f"unknown vertex normal weighting {weighting!r}; choose one of {', '.join(VERTEX_NORMAL_WEIGHTINGS)}")
+    V, F = check_mesh(V, F)
+    P = V[F]
+    a = np.roll(P, -1, axis=1) - P  # corner i -> i+1
+    b = np.roll(P, -2, axis=1) - P  # corner i -> i+2
+    c = np.cross(a, b)  # (m, 3, 3): the same face normal (2 A n) at each corner
+    cross_norm = np.linalg.norm(c[:, 0], axis=1)
+    a2 = np.einsum("fij,fij->fi", a, a)
+    ok = ~degenerate_faces(cross_norm, a2)
+    c[~ok] = 0.0
+    if weighting == "area":
+        W = c
+    else:
+        safe = np.where(ok, cross_norm, 1.0)
+        unit = c / safe[:, None, None]
+        if weighting == "uniform":
+            W = unit
+        elif weighting == "angle":
+            theta = np.arctan2(cross_norm[:, None], np.einsum("fij,fij->fi", a, b))
+            W = unit * theta[:, :, None]
+        else:  # max
+            b2 = np.roll(a2, -2, axis=1)  # |b_i|^2 = |edge (i, i+2)|^2 = a2 of corner i+2
+            W = c / np.where(ok[:, None], a2 * b2, 1.0)[:, :, None]
+    n = len(V)
+    N = np.stack([np.bincount(F.ravel(), weights=W[:, :, k].ravel(), minlength=n) for k in range(3)], axis=1)
+    total = np.bincount(F.ravel(), weights=np.linalg.norm(W, axis=2).ravel(), minlength=n)
+    norm = np.linalg.norm(N, axis=1)
+    good = norm > 1e-14 * total
+    out = np.zeros_like(N)
+    out[good] = N[good] / norm[good, None]
+    return out
