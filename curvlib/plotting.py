@@ -9,12 +9,15 @@ Two kinds of output suit a static book:
 
 * :func:`curvature_figure` returns a :class:`pyvista.Plotter` whose
   ``show()`` (with the ``static`` Jupyter backend) embeds a PNG;
-* :func:`interactive_view` exports the same scene as a self-contained vtk.js
-  page (no kernel, no network) and returns an object that displays it in a
-  lazily loaded ``<iframe>``, so a reader can rotate and zoom it.
+* :func:`interactive_view` writes the same data as a small self-contained
+  WebGL page (curvlib's own viewer, no library, no kernel, no network) and
+  returns an object that displays it in a lazily loaded ``<iframe>``, so a
+  reader can rotate and zoom it, also on a phone.
 """
 
+import base64
 import html
+import json
 import os
 import pathlib
 import re
@@ -136,12 +139,12 @@ def views_dir():
 
 
 class InteractiveView:
-    """A vtk.js page written to disk, displayed as a lazily loaded ``<iframe>``.
+    """A viewer page written to disk, displayed as a lazily loaded ``<iframe>``.
 
     Attributes
     ----------
     path : pathlib.Path
-        The self-contained HTML file (vtk.js inlined; no network needed).
+        The self-contained HTML file.
     src : str
         The URL the iframe uses, relative to the page that displays it.
     """
@@ -155,22 +158,76 @@ class InteractiveView:
             f'<figure class="curvlib-view"><iframe class="curvlib-3d" src="{html.escape(self.src)}" '
             f'title="{title}" loading="lazy" style="width:100%;height:{self.height}px;border:1px solid #ddd;'
             f'border-radius:4px;background:#fff"></iframe>'
-            f'<figcaption>{title} (drag to rotate, scroll to zoom)</figcaption></figure>'
+            f'<figcaption>{title} (drag to rotate, scroll or pinch to zoom, double-click to reset)</figcaption></figure>'
         )
 
     def __repr__(self):
         return f"InteractiveView({self.path.name})"
 
 
-def interactive_view(plotter, name, *, height=420, caption=None, relative_to="book"):
-    """Export a plotter's scene as a stand-alone interactive vtk.js page.
+_PAGE = """<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1">
+<title>{title}</title>
+<style>
+html, body {{ margin: 0; height: 100%; background: #fff; font: 12px sans-serif; color: #222; overflow: hidden; }}
+#view {{ width: 100%; height: 100%; display: block; touch-action: none; cursor: grab; }}
+.bar {{ position: absolute; left: 50%; transform: translateX(-50%); bottom: 8px; width: min(60%, 320px); text-align: center; pointer-events: none; }}
+.bar .ramp {{ height: 10px; border: 1px solid #999; background: linear-gradient(to right, {stops}); }}
+.bar .ticks {{ display: flex; justify-content: space-between; }}
+.msg {{ position: absolute; top: 40%; width: 100%; text-align: center; }}
+</style></head><body>
+<canvas id="view" aria-label="{title}"></canvas>
+{bar}
+<script id="curvlib-data" type="application/json">{data}</script>
+<script>{script}</script>
+</body></html>
+"""
+
+
+def _b64(array, dtype):
+    return base64.b64encode(np.ascontiguousarray(array, dtype=dtype).tobytes()).decode("ascii")
+
+
+def _rotation(azimuth, elevation):
+    """World-to-view rotation: z up, seen from `azimuth` (deg, about z) and `elevation` (deg)."""
+    a, e = np.radians(azimuth), np.radians(elevation)
+    eye = np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])  # from the centre to the eye
+    up = np.array([0.0, 0.0, 1.0])
+    x = np.cross(up, eye)
+    x = x / np.linalg.norm(x) if np.linalg.norm(x) > 1e-12 else np.array([1.0, 0, 0])
+    y = np.cross(eye, x)
+    return np.stack([x, y, eye])  # rows: view axes in world coordinates
+
+
+def interactive_view(V, F, values=None, *, name, cmap="RdBu_r", clim=None, symmetric=True, title="",
+                     color=(0.8, 0.8, 0.82), azimuth=-40.0, elevation=30.0, height=420, caption=None,
+                     relative_to="book"):
+    """Write a rotatable 3D view of a mesh coloured by a per-vertex scalar.
+
+    The view is one small HTML file with the mesh data and curvlib's own
+    WebGL viewer inlined (no library, no network, no kernel): drag to rotate,
+    wheel or pinch to zoom, double-click to reset. The returned object
+    displays it in a lazily loaded ``<iframe>`` in a notebook or book page.
 
     Parameters
     ----------
-    plotter : pyvista.Plotter
-        The scene (e.g. from :func:`curvature_figure`).
+    V, F : mesh
+    values : (n,) float array, optional
+        Per-vertex scalar; omitted: a plain colour.
     name : str
         File stem, letters, digits, ``-`` and ``_`` only; unique per book.
+    cmap : str
+        Matplotlib colour map. Signed curvature: a diverging map, centred at 0.
+    clim : (float, float), optional
+        Colour limits; default ``+-max|values|`` if `symmetric`, else min/max.
+    symmetric : bool
+        Centre the default colour limits at 0.
+    title : str
+        Label of the colour bar.
+    color : (float, float, float)
+        Colour used when `values` is omitted.
+    azimuth, elevation : float
+        Initial viewing direction in degrees (z is up).
     height : int
         Height of the iframe in pixels.
     caption : str, optional
@@ -182,31 +239,61 @@ def interactive_view(plotter, name, *, height=420, caption=None, relative_to="bo
     Returns
     -------
     InteractiveView
+
+    Examples
+    --------
+    >>> import os, tempfile, curvlib, curvlib.plotting
+    >>> os.environ["CURVLIB_VIEWS_DIR"] = tempfile.mkdtemp()
+    >>> s = curvlib.shapes.icosphere(2)
+    >>> view = curvlib.plotting.interactive_view(s.V, s.F, s.V[:, 2], name="demo", title="z")
+    >>> view.src, view.path.stat().st_size < 100_000
+    ('../views/demo.html', True)
     """
-    if not re.fullmatch(r"[A-Za-z0-9_-]+", name):
+    from matplotlib import colormaps
+
+    if not re.fullmatch(r"[A-Za-z0-9_-]+", str(name)):
         raise ValueError(f"view name must use letters, digits, '-' and '_' only; got {name!r}")
+    V, F = check_mesh(V, F)
+    from .vertex_normals import vertex_normals
+
+    N = vertex_normals(V, F)
+    ramp = colormaps[cmap]
+    if values is None:
+        rgb = np.tile(np.asarray(color, dtype=float), (len(V), 1))
+        bar = ""
+    else:
+        values = np.asarray(values, dtype=float)
+        if values.shape != (len(V),):
+            raise MeshError(f"values must have shape ({len(V)},); got {values.shape}")
+        if clim is None:
+            finite = values[np.isfinite(values)]
+            m = float(np.max(np.abs(finite))) if finite.size else 1.0
+            clim = (-m, m) if symmetric else (float(finite.min()), float(finite.max()))
+        lo, hi = clim
+        t = np.clip((values - lo) / ((hi - lo) or 1.0), 0, 1)
+        rgb = ramp(np.nan_to_num(t, nan=0.5))[:, :3]
+        rgb[~np.isfinite(values)] = 0.6
+        stops = ", ".join(
+            "rgb({:.0f},{:.0f},{:.0f})".format(*(255 * np.asarray(ramp(x)[:3]))) for x in np.linspace(0, 1, 11)
+        )
+        mid = f"<span>{(lo + hi) / 2:.3g}</span>"
+        bar = (f'<div class="bar"><div>{html.escape(title)}</div><div class="ramp"></div>'
+               f'<div class="ticks"><span>{lo:.3g}</span>{mid}<span>{hi:.3g}</span></div></div>')
+    if values is None:
+        stops = "#ccc, #ccc"
+    center = 0.5 * (V.min(axis=0) + V.max(axis=0))
+    radius = float(np.linalg.norm(V - center, axis=1).max()) or 1.0
+    data = {
+        "positions": _b64(V, "<f4"), "normals": _b64(N, "<f4"), "faces": _b64(F, "<u4"),
+        "colors": _b64(np.round(255 * rgb), "u1"),
+        "rotation": _rotation(azimuth, elevation).ravel().tolist(), "center": center.tolist(), "radius": radius,
+    }
+    script = (pathlib.Path(__file__).with_name("_viewer.js")).read_text()
+    page = _PAGE.format(title=html.escape(caption or title or name), stops=stops, bar=bar,
+                        data=json.dumps(data), script=script)
     folder = views_dir()
     folder.mkdir(parents=True, exist_ok=True)
     path = folder / f"{name}.html"
-    _export_vtkjs(plotter, path)
+    path.write_text(page, encoding="utf-8")
     depth = len(pathlib.PurePosixPath(relative_to).parts) if relative_to else 0
     return InteractiveView(path, "../" * depth + f"views/{name}.html", height, caption)
-
-
-def _export_vtkjs(plotter, path):
-    """Write the plotter's scene as a stand-alone vtk.js page, with no network.
-
-    trame-pyvista exports through a local trame server, whose optional
-    VTK-wasm module would otherwise try to download its WebAssembly files:
-    pointing it at an empty local folder keeps it offline. What the server
-    prints while starting is captured, not shown in the page.
-    """
-    import contextlib
-    import io
-    import tempfile
-
-    empty = pathlib.Path(tempfile.gettempdir()) / "curvlib-no-vtk-wasm"
-    empty.mkdir(exist_ok=True)
-    os.environ["VTK_WASM_DIR_OVERRIDE"] = str(empty)
-    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
-        plotter.trame.export_html(str(path))

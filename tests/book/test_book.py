@@ -64,7 +64,7 @@ def test_page_renders_offline(built_book, browser, page):
     blocked, errors = [], []
     tab.route("**/*", lambda route: route.continue_() if route.request.url.startswith(("file:", "data:", "about:", "blob:"))
               else (blocked.append(route.request.url), route.abort()))
-    tab.on("pageerror", lambda exc: errors.append(f"uncaught: {exc}"))
+    tab.on("pageerror", lambda exc: errors.append(f"uncaught: {exc} {getattr(exc, 'stack', '')}"))
     tab.on("console", lambda msg: errors.append(f"console.error: {msg.text} @ {msg.location.get('url', '')}")
            if msg.type == "error" else None)
     url = (built_book / f"{page}.html").as_uri()
@@ -97,8 +97,8 @@ def test_page_renders_offline(built_book, browser, page):
         frame_el = tab.locator("iframe.curvlib-3d").nth(i)
         frame_el.scroll_into_view_if_needed()
         frame = frame_el.element_handle().content_frame()
-        frame.wait_for_selector("canvas", timeout=30000)
-        tab.wait_for_timeout(2500)
+        frame.wait_for_selector("body[data-ready='1'] canvas", timeout=30000)
+        tab.wait_for_timeout(500)
         before = frame_el.screenshot()
         assert not _blank(before), f"{page}: 3D view {i} is blank"
         box = frame_el.bounding_box()
