@@ -117,7 +117,7 @@ def test_torus_normals_and_directions(torus):
     R = 2.0
     x, y, _ = torus.V.T
     centre = R * np.c_[x, y, np.zeros_like(x)] / np.hypot(x, y)[:, None]
-    # N is the unit vector from the tube's centre circle (measured 4e-16)
+    # N is the unit vector from the tube's centre circle (measured 1e-15)
     np.testing.assert_allclose(torus.N, (torus.V - centre) / 0.5, rtol=0, atol=1e-14)
     dot = lambda a, b: np.einsum("ij,ij->i", a, b)  # noqa: E731
     for d in (torus.dmin, torus.dmax, torus.N):
