@@ -40,9 +40,12 @@ latex:
 sphinx:
   local_extensions:
     curvlib_book: book/_ext
+    curvlib_api: book/_ext
   extra_extensions:
     - sphinx_proof
     - sphinx_exercise
+    - sphinx.ext.autodoc
+    - numpydoc
   config:
     html_context:
       default_mode: auto
@@ -68,6 +71,11 @@ sphinx:
     nb_merge_streams: true
     html_extra_path: [_build/.views]
     bibtex_reference_style: author_year
+    numpydoc_show_class_members: false
+    numpydoc_class_members_toctree: false
+    numpydoc_xref_param_type: false
+    autodoc_typehints: none
+    autodoc_member_order: bysource
     numfig: true
     math_numfig: true
     math_eqref_format: "({number})"

@@ -7,3 +7,6 @@ parts:
   - caption: Approximating curvature (§5.7)
     chapters:
       - file: book/gaussian-curvature
+  - caption: Reference
+    chapters:
+      - file: book/api

@@ -69,9 +69,9 @@ def test_page_renders_offline(built_book, browser, page):
            if msg.type == "error" else None)
     url = (built_book / f"{page}.html").as_uri()
     tab.goto(url, wait_until="load")
-    tab.wait_for_function("() => window.MathJax && MathJax.startup && MathJax.startup.promise", timeout=30000)
-    tab.evaluate("() => MathJax.startup.promise")
-    main = tab.locator("main")
+    if tab.locator("script[src*='mathjax']").count():
+        tab.wait_for_function("() => window.MathJax && MathJax.startup && MathJax.startup.promise", timeout=30000)
+        tab.evaluate("() => MathJax.startup.promise")
 
     # math: every math element typeset, and no raw TeX left in the prose
     n_math = tab.locator("main .math").count()
