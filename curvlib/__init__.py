@@ -43,6 +43,15 @@ from .mean_curvature import MEAN_CURVATURE_METHODS, mean_curvature
 from .orientation_consistent import MisorientedEdges, misoriented_edges, orientation_consistent
 from .oriented_faces import oriented_faces
 
+# curvature tensor estimators (§5.7.1) and the one API
+from .face_second_fundamental_forms import FaceSecondFundamentalForms, face_second_fundamental_forms
+from .taubin_curvature import taubin_curvature
+from .rusinkiewicz_curvature import rusinkiewicz_curvature
+from .quadric_curvature import quadric_curvature
+from .normal_cycle_curvature import normal_cycle_curvature
+from .corrected_curvature import corrected_curvature
+from .curvature import METHODS, Curvature, curvature
+
 __version__ = "0.1.0"
 
 __all__ = [
@@ -55,6 +64,8 @@ __all__ = [
     "face_normals", "VERTEX_NORMAL_WEIGHTINGS", "vertex_normals", "cotan_laplacian", "cotan_laplacian_intrinsic",
     "MASS_MATRIX_KINDS", "mass_matrix", "mean_curvature_normal", "dihedral_angles", "MEAN_CURVATURE_METHODS", "mean_curvature",
     "MisorientedEdges", "misoriented_edges", "orientation_consistent", "oriented_faces",
+    "FaceSecondFundamentalForms", "face_second_fundamental_forms", "taubin_curvature", "rusinkiewicz_curvature",
+    "quadric_curvature", "normal_cycle_curvature", "corrected_curvature", "METHODS", "Curvature", "curvature",
 ]
 
 

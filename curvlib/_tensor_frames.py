@@ -1,0 +1,162 @@
+"""Shared machinery of the curvature tensor estimators (private).
+
+Tangent frames at the vertices, closed-form eigen-decomposition of stacks of
+symmetric 2x2 tensors, lifting 2D directions back to 3D, minimal rotations of
+frames, k-ring neighbourhoods as sparse matrices, and the common result type.
+"""
+
+from typing import NamedTuple
+
+import numpy as np
+import scipy.sparse as sp
+
+
+class Curvature(NamedTuple):
+    """Pointwise curvature at every vertex (curvlib convention, ``kmin <= kmax``).
+
+    Returned by :func:`curvlib.curvature` and by every ``*_curvature``
+    estimator. One row per input vertex; NaN only where the estimator
+    documents it (e.g. unreferenced vertices, directions of the H/K methods).
+    """
+
+    K: np.ndarray
+    """(n,) Gaussian curvature, 1/length^2."""
+    H: np.ndarray
+    """(n,) mean curvature ``(kmin + kmax) / 2``, 1/length."""
+    kmin: np.ndarray
+    """(n,) smaller principal curvature (by value)."""
+    kmax: np.ndarray
+    """(n,) larger principal curvature (by value)."""
+    dmin: np.ndarray
+    """(n, 3) unit direction of kmin, tangent, orthogonal to dmax."""
+    dmax: np.ndarray
+    """(n, 3) unit direction of kmax."""
+
+
+def tangent_frames(N):
+    """Right-handed orthonormal tangent frames ``(T1, T2)`` with ``T1 x T2 = N``.
+
+    Rows of `N` that are zero (no normal) give zero frames.
+    """
+    N = np.asarray(N, dtype=np.float64)
+    ax = np.abs(N)
+    # the coordinate axis least aligned with n
+    pick = np.argmin(ax, axis=1)
+    A = np.zeros_like(N)
+    A[np.arange(len(N)), pick] = 1.0
+    T1 = A - np.einsum("ij,ij->i", A, N)[:, None] * N
+    norm = np.linalg.norm(T1, axis=1)
+    ok = np.linalg.norm(N, axis=1) > 0.5
+    T1 = np.where(ok[:, None], T1 / np.where(ok, norm, 1.0)[:, None], 0.0)
+    T2 = np.cross(N, T1)
+    return T1, T2
+
+
+def eig_sym2(a, b, c):
+    """Eigen-decomposition of the symmetric tensors ``[[a, b], [b, c]]``, closed form.
+
+    Returns ``(lmin, lmax, cmax, smax)``: the eigenvalues (ascending by
+    value) and the unit eigenvector ``(cmax, smax)`` of ``lmax``; the
+    eigenvector of ``lmin`` is ``(-smax, cmax)``. At a multiple eigenvalue
+    (``b = 0, a = c``) the eigenvector is ``(1, 0)``.
+    """
+    m = 0.5 * (a + c)
+    h = 0.5 * (a - c)
+    r = np.hypot(h, b)
+    phi = 0.5 * np.arctan2(b, h)
+    return m - r, m + r, np.cos(phi), np.sin(phi)
+
+
+def principal_from_tensor(a, b, c, T1, T2):
+    """kmin, kmax, dmin, dmax from the curvature tensor ``[[a, b], [b, c]]`` in the frame (T1, T2)."""
+    kmin, kmax, cs, sn = eig_sym2(a, b, c)
+    dmax = cs[:, None] * T1 + sn[:, None] * T2
+    dmin = -sn[:, None] * T1 + cs[:, None] * T2
+    return kmin, kmax, dmin, dmax
+
+
+def result(kmin, kmax, dmin, dmax, valid=None):
+    """A :class:`Curvature` with K, H from the principal values; NaN where not `valid`."""
+    kmin, kmax = np.array(kmin, dtype=np.float64), np.array(kmax, dtype=np.float64)
+    dmin, dmax = np.array(dmin, dtype=np.float64), np.array(dmax, dtype=np.float64)
+    if valid is not None:
+        bad = ~valid
+        kmin[bad] = kmax[bad] = np.nan
+        dmin[bad] = dmax[bad] = np.nan
+    return Curvature(kmin * kmax, 0.5 * (kmin + kmax), kmin, kmax, dmin, dmax)
+
+
+def rotate_frames(T1, T2, N_old, N_new):
+    """Minimal rotation (about ``N_old x N_new``) of the tangent frames into the plane of N_new.
+
+    Vectorised version of trimesh2's ``rot_coord_sys``. Where the normals are
+    opposite the frames are negated.
+    """
+    ndot = np.einsum("ij,ij->i", N_old, N_new)
+    perp = N_new - ndot[:, None] * N_old
+    opposite = ndot <= -1.0 + 1e-15
+    dperp = (N_old + N_new) / np.where(opposite, 1.0, 1.0 + ndot)[:, None]
+    R1 = T1 - dperp * np.einsum("ij,ij->i", T1, perp)[:, None]
+    R2 = T2 - dperp * np.einsum("ij,ij->i", T2, perp)[:, None]
+    R1[opposite], R2[opposite] = -T1[opposite], -T2[opposite]
+    return R1, R2
+
+
+def adjacency(F, n):
+    """Symmetric (n, n) CSR vertex adjacency (1 on edges, 0 on the diagonal), int8."""
+    i = np.concatenate([F[:, 0], F[:, 1], F[:, 2]])
+    j = np.concatenate([F[:, 1], F[:, 2], F[:, 0]])
+    A = sp.csr_matrix((np.ones(2 * len(i), dtype=np.int8), (np.concatenate([i, j]), np.concatenate([j, i]))), shape=(n, n))
+    A.data[:] = 1
+    return A
+
+
+def ring_matrix(F, n, rings):
+    """Boolean-valued (n, n) CSR: entry (i, j) = 1 iff j is in the `rings`-ring of i (i itself included)."""
+    A = adjacency(F, n)
+    Rk = sp.identity(n, dtype=np.int8, format="csr")
+    step = (A + Rk).tocsr()
+    step.data[:] = 1
+    for _ in range(rings):
+        Rk = (Rk @ step).tocsr()
+        Rk.data[:] = 1
+    Rk.sort_indices()
+    return Rk
+
+
+def face_star(F, n, rings):
+    """(n, m) CSR: entry (i, f) = 1 iff face f has a vertex in the ``(rings - 1)``-ring of i.
+
+    ``rings=1`` is the one-ring star (the faces incident to i).
+    """
+    m = len(F)
+    VF = sp.csr_matrix((np.ones(3 * m, dtype=np.int8), (F.ravel(), np.repeat(np.arange(m), 3))), shape=(n, m))
+    if rings > 1:
+        VF = (ring_matrix(F, n, rings - 1) @ VF).tocsr()
+    VF.data[:] = 1
+    return VF
+
+
+def check_rings(rings, name="rings"):
+    """Validate a ring count (positive int)."""
+    from .check_mesh import MeshError
+
+    if isinstance(rings, bool) or not isinstance(rings, (int, np.integer)) or rings < 1:
+        raise MeshError(f"{name} must be a positive integer; got {rings!r}")
+    return int(rings)
+
+
+def check_normals(N, n):
+    """Validate user-supplied vertex normals, return them unit-length (zero rows stay zero)."""
+    from .check_mesh import MeshError
+
+    N = np.asarray(N, dtype=np.float64)
+    if N.shape != (n, 3):
+        raise MeshError(f"normals must have shape ({n}, 3), one per vertex; got {N.shape}")
+    if not np.isfinite(N).all():
+        raise MeshError("normals must be finite")
+    norm = np.linalg.norm(N, axis=1)
+    ok = norm > 0
+    out = np.zeros_like(N)
+    out[ok] = N[ok] / norm[ok, None]
+    return out

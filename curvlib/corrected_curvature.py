@@ -1,0 +1,130 @@
+"""Interpolated corrected curvature measures (Lachaud, Coeurjolly, Levallois-Barth, Roussillon 2020)."""
+
+import numpy as np
+
+from ._tensor_frames import Curvature, check_normals, check_rings, face_star, principal_from_tensor, result, tangent_frames
+from .check_mesh import MeshError, check_mesh
+from .vertex_normals import vertex_normals
+
+__all__ = ["corrected_curvature"]
+
+_HK = ("measures", "tensor")
+
+
+def _face_measures(V, F, U):
+    """mu0, mu1, mu2 (m,) and the anisotropic measure muXY (m, 3, 3) of every face."""
+    x0, x1, x2 = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
+    u0, u1, u2 = U[F[:, 0]], U[F[:, 1]], U[F[:, 2]]
+    ub = (u0 + u1 + u2) / 3.0
+    x01, x02 = x1 - x0, x2 - x0
+    dot = lambda a, b: np.einsum("ij,ij->i", a, b)  # noqa: E731
+    mu0 = 0.5 * dot(ub, np.cross(x01, x02))
+    # translation invariant form of (u2-u1) x x0 + (u0-u2) x x1 + (u1-u0) x x2
+    mu1 = 0.5 * dot(ub, np.cross(u2 - u1, x0 - x0) + np.cross(u0 - u2, x01) + np.cross(u1 - u0, x02))
+    mu2 = 0.5 * dot(u0, np.cross(u1, u2))
+    # muXY[X, Y] = 1/2 ub . (u02[Y] (X x x01) - u01[Y] (X x x02))
+    #            = 1/2 ((x01 x ub)[X] u02[Y] - (x02 x ub)[X] u01[Y])
+    a, b = np.cross(x01, ub), np.cross(x02, ub)
+    muXY = 0.5 * (a[:, :, None] * (u2 - u0)[:, None, :] - b[:, :, None] * (u1 - u0)[:, None, :])
+    return mu0, mu1, mu2, muXY
+
+
+def corrected_curvature(V, F, *, rings=1, normals=None, hk="measures"):
+    """Curvatures from the interpolated corrected curvature measures (CGAL 6's estimator).
+
+    With the vertex normals u linearly interpolated on each face
+    ``(x0, x1, x2)`` and ``ū = (u0 + u1 + u2) / 3``:
+
+    - ``mu0 = ½ ū.((x1 - x0) x (x2 - x0))`` (corrected area),
+    - ``mu1 = ½ ū.((u2 - u1) x x0 + (u0 - u2) x x1 + (u1 - u0) x x2)``
+      (corrected mean curvature, ``~ 2 H mu0``),
+    - ``mu2 = ½ u0.(u1 x u2)`` (corrected Gaussian curvature, ``~ K mu0``),
+    - ``muXY = ½ ((x01 x ū) ⊗ u02 - (x02 x ū) ⊗ u01)``, ``x0j = xj - x0``,
+      ``u0j = uj - u0`` (the anisotropic measure, ``muXY[X, Y] = ½ ū.(u02[Y]
+      (X x x01) - u01[Y] (X x x02))``, as in CGAL), ``~ -II mu0``.
+
+    Per vertex the measures are summed over a neighbourhood (the faces that
+    touch its ``(rings - 1)``-ring; default 1: the incident faces) and
+    ``H = sum mu1 / (2 sum mu0)``, ``K = sum mu2 / sum mu0``. The principal
+    curvatures and directions are the eigen-decomposition of
+    ``-sym(sum muXY) / sum mu0`` restricted to the vertex's tangent plane
+    (orthonormal frame of its normal u), as CGAL does (it adds a large
+    multiple of ``u u^T`` to push the normal eigenvalue away; restricting to
+    the tangent plane is the same). The measures converge (to the smooth
+    ones) when the normals do; with exact normals on a sphere mu1 gives
+    ``H = 1/R`` to rounding.
+
+    Pointwise, curvlib's convention (sphere positive); flipping the faces
+    (and the normals) negates H, kmin, kmax and swaps kmin with kmax.
+    Boundary vertices get the one-sided sums (not NaN). Degenerate faces
+    have zero measures. Unreferenced vertices and vertices whose summed
+    mu0 is not positive get NaN.
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+        Vertex positions.
+    F : (m, 3) int array
+        Triangles, consistently oriented.
+    rings : int, optional
+        Neighbourhood size (default 1, the incident faces).
+    normals : (n, 3) float array, optional
+        Vertex normals u (e.g. exact ones); default Max's weights.
+    hk : {"measures", "tensor"}, optional
+        Where H and K come from: the measures mu1, mu2 (default) or the
+        tensor's ``(kmin + kmax) / 2`` and ``kmin kmax``.
+
+    Returns
+    -------
+    Curvature
+        Named tuple ``(K, H, kmin, kmax, dmin, dmax)``, one row per vertex.
+        At umbilics the directions are an arbitrary orthonormal tangent pair.
+
+    Raises
+    ------
+    MeshError
+        For a bad `rings`, `hk` or `normals`.
+
+    References
+    ----------
+    .. [1] J.-O. Lachaud, D. Coeurjolly, C. Labart, P. Romon, B. Thibert,
+       "Lightweight curvature estimation on point clouds with randomized
+       corrected curvature measures", 2023; J.-O. Lachaud, P. Romon,
+       B. Thibert, D. Coeurjolly, "Interpolated corrected curvature measures
+       for polygonal surfaces", SGP 2020.
+
+    Examples
+    --------
+    >>> import numpy as np, curvlib
+    >>> s = curvlib.shapes.icosphere(3, radius=2.0)
+    >>> c = curvlib.corrected_curvature(s.V, s.F, normals=s.N)
+    >>> bool(np.allclose(c.H, 0.5, rtol=1e-12))        # exact normals: exact H
+    True
+    >>> bool(np.allclose(c.kmin, 0.5, rtol=0.01) and np.allclose(c.K, 0.25, rtol=0.01))
+    True
+    """
+    rings = check_rings(rings)
+    if hk not in _HK:
+        raise MeshError(f"unknown hk {hk!r}; choose one of {', '.join(_HK)}")
+    V, F = check_mesh(V, F)
+    n = len(V)
+    U = vertex_normals(V, F, weighting="max") if normals is None else check_normals(normals, n)
+    mu0, mu1, mu2, muXY = _face_measures(V, F, U)
+    star = face_star(F, n, rings)
+    S = star @ np.concatenate([mu0[:, None], mu1[:, None], mu2[:, None], muXY.reshape(-1, 9)], axis=1)
+    m0, m1, m2 = S[:, 0], S[:, 1], S[:, 2]
+    M = S[:, 3:].reshape(n, 3, 3)
+    M = 0.5 * (M + np.swapaxes(M, 1, 2))
+    valid = (m0 > 0) & (np.linalg.norm(U, axis=1) > 0.5)
+    s0 = np.where(valid, m0, 1.0)
+    T1, T2 = tangent_frames(U)
+    a = -np.einsum("ni,nij,nj->n", T1, M, T1) / s0
+    b = -np.einsum("ni,nij,nj->n", T1, M, T2) / s0
+    c = -np.einsum("ni,nij,nj->n", T2, M, T2) / s0
+    kmin, kmax, dmin, dmax = principal_from_tensor(a, b, c, T1, T2)
+    out = result(kmin, kmax, dmin, dmax, valid)
+    if hk == "tensor":
+        return out
+    H = np.where(valid, m1 / (2 * s0), np.nan)
+    K = np.where(valid, m2 / s0, np.nan)
+    return Curvature(K, H, out.kmin, out.kmax, out.dmin, out.dmax)

@@ -1,0 +1,144 @@
+"""One entry point for every per-vertex curvature estimator of curvlib."""
+
+import numpy as np
+
+from ._tensor_frames import Curvature
+from .check_mesh import MeshError, check_mesh
+from .gaussian_curvature import gaussian_curvature
+from .mean_curvature import mean_curvature
+
+__all__ = ["curvature", "Curvature", "METHODS"]
+
+#: Every method :func:`curvature` knows, cheapest first.
+METHODS = ("cotan", "dihedral", "taubin", "rusinkiewicz", "quadric", "normal_cycle", "corrected")
+
+
+def _from_hk(V, F, method, area="mixed"):
+    from .principal_curvatures_from_hk import principal_curvatures_from_hk
+
+    H = mean_curvature(V, F, method=method, area=area)
+    K = gaussian_curvature(V, F, area=area)
+    k = principal_curvatures_from_hk(H, K)
+    nan = np.full((len(V), 3), np.nan)
+    return Curvature(K, H, k.kmin, k.kmax, nan, nan.copy())
+
+
+def _dispatch():
+    from .corrected_curvature import corrected_curvature
+    from .normal_cycle_curvature import normal_cycle_curvature
+    from .quadric_curvature import quadric_curvature
+    from .rusinkiewicz_curvature import rusinkiewicz_curvature
+    from .taubin_curvature import taubin_curvature
+
+    return {
+        "cotan": (lambda V, F, **o: _from_hk(V, F, "cotan", **o), ("area",)),
+        "dihedral": (lambda V, F, **o: _from_hk(V, F, "dihedral", **o), ("area",)),
+        "taubin": (taubin_curvature, ()),
+        "rusinkiewicz": (rusinkiewicz_curvature, ("normals", "area")),
+        "quadric": (quadric_curvature, ("rings", "normals")),
+        "normal_cycle": (normal_cycle_curvature, ("rings",)),
+        "corrected": (corrected_curvature, ("rings", "normals", "hk")),
+    }
+
+
+def curvature(V, F, method="rusinkiewicz", **options):
+    """Pointwise curvature at every vertex: ``K, H, kmin, kmax, dmin, dmax``.
+
+    curvlib's convention throughout: outward (right-hand) face normals,
+    shape operator ``dn``, so a sphere of radius R gives
+    ``kmin = kmax = H = 1/R`` and ``K = 1/R^2``; ``kmin <= kmax`` by value;
+    ``H = (kmin + kmax) / 2``; flipping the faces negates H, kmin, kmax and
+    swaps kmin with kmax (K does not change). Directions are unit, tangent
+    to the method's vertex normal and orthogonal; at umbilics (e.g. a
+    sphere) they are an arbitrary orthonormal tangent pair.
+
+    ======================  =======================================  ===============================
+    method                  what                                     options (default)
+    ======================  =======================================  ===============================
+    ``"cotan"``             H cotan (Prop. 5.7), K angle defect,     ``area`` ("mixed")
+                            ``kmin, kmax = H -/+ sqrt(max(H^2-K,0))``
+    ``"dihedral"``          as "cotan" with the edge (dihedral) H    ``area`` ("mixed")
+    ``"taubin"``            Taubin 1995 (§5.7.1)                     none
+    ``"rusinkiewicz"``      Rusinkiewicz 2004 (§5.7.1), default      ``normals`` (Max), ``area``
+                                                                     ("mixed", "voronoi",
+                                                                     "barycentric")
+    ``"quadric"``           height-function fit over k-rings         ``rings`` (2), ``normals``
+                                                                     (angle-weighted)
+    ``"normal_cycle"``      Cohen-Steiner & Morvan 2003 tensor       ``rings`` (2)
+    ``"corrected"``         corrected curvature measures (2020)      ``rings`` (1), ``normals``
+                                                                     (Max), ``hk`` ("measures"
+                                                                     or "tensor")
+    ======================  =======================================  ===============================
+
+    For the tensor methods (all but "cotan" and "dihedral")
+    ``K = kmin kmax`` and ``H = (kmin + kmax) / 2`` from the tensor, except
+    "corrected" with ``hk="measures"`` (default), whose H and K are the
+    measures ``mu1 / (2 mu0)`` and ``mu2 / mu0``. See each estimator's
+    docstring for boundary behaviour; in short, boundary vertices get a
+    one-sided estimate (0 for K with "cotan" / "dihedral", as
+    :func:`gaussian_curvature`).
+
+    NaN appears only where documented: the directions of "cotan" and
+    "dihedral" (these methods give none: all NaN), and for the tensor methods
+    every output at vertices without an estimate (unreferenced vertices,
+    vertices all of whose faces are degenerate; "quadric" also where the
+    fit is singular). "cotan" and "dihedral" give 0 at unreferenced
+    vertices and raise where a vertex's dual cell has zero area (all its
+    faces degenerate) or where the faces are inconsistently oriented.
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+        Vertex positions.
+    F : (m, 3) int array
+        Triangles, consistently oriented.
+    method : str, optional
+        One of :data:`METHODS`; default ``"rusinkiewicz"``.
+    **options
+        Passed to the estimator; see the table.
+
+    Returns
+    -------
+    Curvature
+        Named tuple ``(K, H, kmin, kmax, dmin, dmax)``: four (n,) and two
+        (n, 3) float arrays, one row per input vertex.
+
+    Raises
+    ------
+    MeshError
+        For an unknown method or option (the message lists the valid ones),
+        invalid meshes (:func:`check_mesh`) and what the estimator raises.
+
+    See Also
+    --------
+    taubin_curvature, rusinkiewicz_curvature, quadric_curvature,
+    normal_cycle_curvature, corrected_curvature, mean_curvature,
+    gaussian_curvature, principal_curvatures_from_hk
+
+    Examples
+    --------
+    >>> import numpy as np, curvlib
+    >>> s = curvlib.shapes.icosphere(3, radius=2.0)
+    >>> c = curvlib.curvature(s.V, s.F)
+    >>> bool(np.allclose(c.kmin, 0.5) and np.allclose(c.K, 0.25))
+    True
+    >>> c = curvlib.curvature(s.V, s.F, method="quadric", rings=3)
+    >>> bool(np.allclose(c.H, 0.5, rtol=0.05))
+    True
+    >>> curvlib.curvature(s.V, s.F, method="taubin", rings=2)
+    Traceback (most recent call last):
+    ...
+    curvlib.check_mesh.MeshError: method 'taubin' takes no options; got rings
+    """
+    table = _dispatch()
+    if method not in table:
+        raise MeshError(f"unknown curvature method {method!r}; choose one of {', '.join(METHODS)}")
+    fn, allowed = table[method]
+    unknown = sorted(set(options) - set(allowed))
+    if unknown:
+        if allowed:
+            raise MeshError(f"method {method!r} does not take option(s) {', '.join(unknown)}; "
+                            f"its options are {', '.join(allowed)}")
+        raise MeshError(f"method {method!r} takes no options; got {', '.join(unknown)}")
+    V, F = check_mesh(V, F)
+    return fn(V, F, **options)

@@ -1,0 +1,144 @@
+"""Rusinkiewicz's (2004) curvature estimate: per-face second fundamental forms averaged at the vertices."""
+
+import numpy as np
+
+from ._degenerate import degenerate_faces
+from ._tensor_frames import check_normals, principal_from_tensor, result, rotate_frames, tangent_frames
+from .check_mesh import MeshError, check_mesh
+from .face_second_fundamental_forms import _solve_face_forms
+from .vertex_areas import corner_areas
+from .vertex_normals import vertex_normals
+
+__all__ = ["rusinkiewicz_curvature"]
+
+_AREAS = ("mixed", "voronoi", "barycentric")
+
+
+def _voronoi_corner_areas(V, F):
+    """trimesh2's corner areas: the triangle's Voronoi regions clipped to it (0 on degenerate faces)."""
+    P = V[F]
+    e = np.stack([P[:, 2] - P[:, 1], P[:, 0] - P[:, 2], P[:, 1] - P[:, 0]], axis=1)
+    cr = np.linalg.norm(np.cross(e[:, 0], e[:, 1]), axis=1)
+    area = 0.5 * cr
+    l2 = np.einsum("fij,fij->fi", e, e)
+    ew = l2 * (np.roll(l2, -1, axis=1) + np.roll(l2, -2, axis=1) - l2)
+    C = np.empty_like(l2)
+    s = 0.5 * area / np.where(ew.sum(1) != 0, ew.sum(1), 1.0)
+    for j in range(3):
+        C[:, j] = s * (ew[:, (j + 1) % 3] + ew[:, (j + 2) % 3])
+    for i in range(3):  # obtuse (or right) at corner i: the two others get l^2 tan / 8 of their edge
+        j, k = (i + 1) % 3, (i + 2) % 3
+        ob = ew[:, i] <= 0
+        dj = np.einsum("ij,ij->i", e[:, i], e[:, k])  # for corner j: edges e_i and e_k
+        dk = np.einsum("ij,ij->i", e[:, i], e[:, j])
+        cj = -0.25 * l2[:, k] * area / np.where(dj != 0, dj, 1.0)
+        ck = -0.25 * l2[:, j] * area / np.where(dk != 0, dk, 1.0)
+        C[ob, j], C[ob, k] = cj[ob], ck[ob]
+        C[ob, i] = area[ob] - cj[ob] - ck[ob]
+    C[degenerate_faces(cr, l2)] = 0.0
+    return C
+
+
+def rusinkiewicz_curvature(V, F, *, normals=None, area="mixed", _typeset=False):
+    """Principal curvatures and directions by Rusinkiewicz's (2004) estimator, §5.7.1.
+
+    1. Vertex normals n_i (default Max's weights, exact on a sphere, as
+       trimesh2) and an arbitrary orthonormal tangent frame at each vertex.
+    2. Per face, the second fundamental form from the normal differences
+       along its edges, least squares (:func:`face_second_fundamental_forms`,
+       with the corrected equations of errata 5-8).
+    3. Each face tensor is moved to its three vertices: the vertex frame is
+       rotated about ``n_i x n_f`` into the face plane, the tensor expressed
+       in the rotated frame and accumulated with the weight
+       ``corner_area / vertex_area``.
+    4. The 2x2 vertex tensor is diagonalised in closed form.
+
+    Pointwise, curvlib's convention (``+dn``: sphere positive, no sign
+    change needed), ``kmin <= kmax`` by value (trimesh2 orders by absolute
+    value). Exact to rounding on any mesh inscribed in a sphere with the
+    default normals. Flipping the faces negates and swaps kmin and kmax.
+    ``K = kmin kmax``, ``H = (kmin + kmax) / 2``.
+
+    Boundary vertices get the average over the faces they have
+    (one-sided, not NaN). Degenerate (zero-area) faces are skipped.
+    Unreferenced vertices and vertices all of whose faces are degenerate get
+    NaN.
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+        Vertex positions.
+    F : (m, 3) int array
+        Triangles, consistently oriented.
+    normals : (n, 3) float array, optional
+        Vertex normals to use instead of Max's (e.g. exact ones).
+    area : {"mixed", "voronoi", "barycentric"}, optional
+        Corner areas for the weights: ``"mixed"`` (default, Meyer et al.,
+        :func:`corner_areas`), ``"voronoi"`` (trimesh2's Voronoi regions
+        clipped to the triangle, which differ from Meyer's on obtuse
+        triangles), ``"barycentric"``.
+    _typeset : bool, optional
+        Private, for the errata page: use the typeset (wrong) equations of
+        the chapter (errata 5).
+
+    Returns
+    -------
+    Curvature
+        Named tuple ``(K, H, kmin, kmax, dmin, dmax)``, one row per vertex.
+        At umbilics the directions are an arbitrary orthonormal tangent pair.
+
+    Raises
+    ------
+    MeshError
+        For an unknown `area` or malformed `normals`.
+
+    See Also
+    --------
+    face_second_fundamental_forms, curvature, taubin_curvature
+
+    References
+    ----------
+    .. [1] S. Rusinkiewicz, "Estimating curvatures and their derivatives on
+       triangle meshes", 3DPVT 2004.
+
+    Examples
+    --------
+    >>> import numpy as np, curvlib
+    >>> s = curvlib.shapes.icosphere(4, radius=2.0)
+    >>> c = curvlib.rusinkiewicz_curvature(s.V, s.F)
+    >>> bool(np.allclose(c.kmin, 0.5) and np.allclose(c.kmax, 0.5))
+    True
+    >>> t = curvlib.rusinkiewicz_curvature(s.V, s.F, _typeset=True)   # errata 5
+    >>> print(np.round([t.kmin.mean(), t.kmax.mean()], 3))
+    [0.175 0.325]
+    """
+    if area not in _AREAS:
+        raise MeshError(f"unknown corner area {area!r}; choose one of {', '.join(_AREAS)}")
+    V, F = check_mesh(V, F)
+    n = len(V)
+    N = vertex_normals(V, F, weighting="max") if normals is None else check_normals(normals, n)
+    T1, T2 = tangent_frames(N)
+    e, f, g, T, B, nf, ok = _solve_face_forms(V, F, N, typeset=_typeset)
+    if area == "voronoi":
+        C = _voronoi_corner_areas(V, F)
+    else:
+        C = corner_areas(V, F, kind=area)
+    C = np.where(ok[:, None], C, 0.0)
+    A = np.bincount(F.ravel(), weights=C.ravel(), minlength=n)
+    ka = np.zeros(n)
+    kb = np.zeros(n)
+    kc = np.zeros(n)
+    for j in range(3):
+        vj = F[:, j]
+        R1, R2 = rotate_frames(T1[vj], T2[vj], N[vj], nf)
+        u1, v1 = np.einsum("ij,ij->i", R1, T), np.einsum("ij,ij->i", R1, B)
+        u2, v2 = np.einsum("ij,ij->i", R2, T), np.einsum("ij,ij->i", R2, B)
+        w = np.where(ok, C[:, j], 0.0)
+        e_, f_, g_ = np.where(ok, e, 0.0), np.where(ok, f, 0.0), np.where(ok, g, 0.0)
+        ka += np.bincount(vj, weights=w * (e_ * u1 * u1 + 2 * f_ * u1 * v1 + g_ * v1 * v1), minlength=n)
+        kb += np.bincount(vj, weights=w * (e_ * u1 * u2 + f_ * (u1 * v2 + v1 * u2) + g_ * v1 * v2), minlength=n)
+        kc += np.bincount(vj, weights=w * (e_ * u2 * u2 + 2 * f_ * u2 * v2 + g_ * v2 * v2), minlength=n)
+    valid = (A > 0) & (np.linalg.norm(N, axis=1) > 0.5)
+    sA = np.where(valid, A, 1.0)
+    kmin, kmax, dmin, dmax = principal_from_tensor(ka / sA, kb / sA, kc / sA, T1, T2)
+    return result(kmin, kmax, dmin, dmax, valid)

@@ -1,0 +1,109 @@
+"""Taubin's (1995) curvature tensor estimate from normal curvatures along the edges."""
+
+import numpy as np
+
+from ._tensor_frames import principal_from_tensor, result, tangent_frames
+from .check_mesh import check_mesh
+from .edges import edges
+from .face_areas import face_areas
+from .vertex_normals import vertex_normals
+
+__all__ = ["taubin_curvature"]
+
+
+def taubin_curvature(V, F):
+    """Principal curvatures and directions by Taubin's (1995) tensor, §5.7.1.
+
+    For every vertex v with (area-weighted) unit normal n and every
+    neighbour u: the unit tangent ``T = normalize((I - n n^T)(u - v))`` and
+    the normal curvature of the circle through u tangent at v,
+    ``kappa = -2 n.(u - v) / |u - v|^2`` (errata 3: the chapter's
+    ``+2 n.(u - v)/...`` has Definition 5.2's sign; ours makes a sphere
+    positive). With weights ``w_vu`` proportional to the area of the one or
+    two faces at edge vu, normalised to sum 1 at v,
+    ``M = sum_u w_vu kappa_vu T T^T``. M is restricted to the tangent plane
+    (an orthonormal tangent basis, errata 10: the normal eigenvalue 0 of the
+    3x3 matrix cannot be told apart by ordering), its eigenvalues
+    ``l1 <= l2`` are inverted as ``kmin = 3 l1 - l2``, ``kmax = 3 l2 - l1``
+    (errata 9), the directions are its eigenvectors.
+
+    Pointwise values in curvlib's convention: a sphere of radius R gives
+    ``kmin = kmax = 1/R`` up to discretisation; flipping the faces negates
+    and swaps kmin and kmax. ``K = kmin kmax``, ``H = (kmin + kmax) / 2``.
+
+    Known flaw, kept (errata 12): the estimate does not converge in
+    general. ``sum w T T^T`` is isotropic only for a continuum of
+    directions; on a regular grid of a graph surface the few edge
+    directions make it biased at every resolution.
+
+    Boundary vertices get a one-sided estimate (only the neighbours there
+    are): biased, not NaN. Unreferenced vertices, and vertices all of whose
+    faces are degenerate (no normal), get NaN. A degenerate face has zero
+    area and so gives zero weight to its edges.
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+        Vertex positions.
+    F : (m, 3) int array
+        Triangles, consistently oriented (the orientation sets the sign).
+
+    Returns
+    -------
+    Curvature
+        Named tuple ``(K, H, kmin, kmax, dmin, dmax)``, one row per vertex.
+        At umbilics (e.g. everywhere on a sphere) dmin, dmax are an
+        arbitrary orthonormal tangent pair.
+
+    See Also
+    --------
+    curvature, rusinkiewicz_curvature
+
+    References
+    ----------
+    .. [1] G. Taubin, "Estimating the tensor of curvature of a surface from
+       a polyhedral approximation", ICCV 1995.
+
+    Examples
+    --------
+    >>> import numpy as np, curvlib
+    >>> s = curvlib.shapes.icosphere(4, radius=2.0)
+    >>> c = curvlib.taubin_curvature(s.V, s.F)
+    >>> bool(np.allclose(c.H, 0.5, rtol=0.01))                 # H is good
+    True
+    >>> bool(np.abs(c.kmin - 0.5).max() > 0.1)                # kmin, kmax are not
+    True
+    """
+    V, F = check_mesh(V, F)
+    n = len(V)
+    N = vertex_normals(V, F, weighting="area")
+    T1, T2 = tangent_frames(N)
+    topo = edges(F)
+    E = topo.E
+    w_edge = np.bincount(topo.face_edge.ravel(), weights=np.repeat(face_areas(V, F), 3), minlength=len(E))
+    # both directions of every edge: v = tail, u = head
+    v = np.concatenate([E[:, 0], E[:, 1]])
+    u = np.concatenate([E[:, 1], E[:, 0]])
+    w = np.concatenate([w_edge, w_edge])
+    d = V[u] - V[v]
+    d2 = np.einsum("ij,ij->i", d, d)
+    nv = N[v]
+    dn = np.einsum("ij,ij->i", d, nv)
+    x = np.einsum("ij,ij->i", d, T1[v])
+    y = np.einsum("ij,ij->i", d, T2[v])
+    t2 = x * x + y * y
+    ok = (t2 > 1e-24 * d2) & (d2 > 0)
+    w = np.where(ok, w, 0.0)
+    kappa = -2.0 * dn / np.where(ok, d2, 1.0)
+    wk = w * kappa / np.where(ok, t2, 1.0)
+    total = np.bincount(v, weights=w, minlength=n)
+    a = np.bincount(v, weights=wk * x * x, minlength=n)
+    b = np.bincount(v, weights=wk * x * y, minlength=n)
+    c = np.bincount(v, weights=wk * y * y, minlength=n)
+    valid = (total > 0) & (np.linalg.norm(N, axis=1) > 0.5)
+    safe = np.where(valid, total, 1.0)
+    a, b, c = a / safe, b / safe, c / safe
+    # eigenvalues l of M -> 3 l1 - l2, 3 l2 - l1: the same as the tensor 4 M - tr(M) I
+    tr = a + c
+    kmin, kmax, dmin, dmax = principal_from_tensor(4 * a - tr, 4 * b, 4 * c - tr, T1, T2)
+    return result(kmin, kmax, dmin, dmax, valid)
