@@ -1,0 +1,140 @@
+"""Tests of curvlib.curvature (the one API) and of what every method shares:
+invariants (rigid motion, scale, orientation), awkward meshes, errors."""
+
+import numpy as np
+import pytest
+
+import curvlib
+
+from ._curvature_meshes import check_frames, torus
+
+TENSOR = ("taubin", "rusinkiewicz", "quadric", "normal_cycle", "corrected")
+
+
+def _rotation(rng):
+    Q, R = np.linalg.qr(rng.normal(size=(3, 3)))
+    Q = Q * np.sign(np.diag(R))
+    return Q if np.linalg.det(Q) > 0 else -Q
+
+
+@pytest.fixture(scope="module")
+def bumpy():
+    """A closed, irregular surface: an icosphere with radial noise."""
+    rng = np.random.default_rng(7)
+    s = curvlib.shapes.icosphere(3)
+    return s.V * (1 + 0.05 * rng.uniform(-1, 1, (len(s.V), 1))), s.F
+
+
+def test_methods_complete():
+    assert curvlib.METHODS == ("cotan", "dihedral", "taubin", "rusinkiewicz", "quadric", "normal_cycle", "corrected")
+    assert set(curvlib.Curvature._fields) == {"K", "H", "kmin", "kmax", "dmin", "dmax"}
+
+
+@pytest.mark.parametrize("method", curvlib.METHODS)
+def test_every_method_on_the_sphere(method):
+    s = curvlib.shapes.icosphere(4, radius=2.0)
+    c = curvlib.curvature(s.V, s.F, method)
+    assert isinstance(c, curvlib.Curvature)
+    assert all(len(x) == len(s.V) for x in c)
+    tol = 0.3 if method == "taubin" else 0.03     # errata 12: Taubin's principal values are biased
+    np.testing.assert_allclose(c.kmin, 0.5, rtol=tol)
+    np.testing.assert_allclose(c.kmax, 0.5, rtol=tol)
+    np.testing.assert_allclose(c.H, 0.5, rtol=0.03)
+    if method in ("cotan", "dihedral"):
+        assert np.isnan(c.dmin).all() and np.isnan(c.dmax).all()   # documented: no directions
+    else:
+        if method != "corrected":     # corrected's K, H are the measures mu2, mu1 (hk="measures")
+            np.testing.assert_allclose(c.K, c.kmin * c.kmax)
+        check_frames(c)
+
+
+@pytest.mark.parametrize("method", curvlib.METHODS)
+def test_rigid_motion(method, bumpy, rng=np.random.default_rng(3)):
+    V, F = bumpy
+    Q, t = _rotation(rng), rng.normal(size=3)
+    a = curvlib.curvature(V, F, method)
+    b = curvlib.curvature(V @ Q.T + t, F, method)
+    for x, y in zip(a[:4], b[:4]):
+        np.testing.assert_allclose(y, x, rtol=1e-9, atol=1e-9)
+    if method not in ("cotan", "dihedral"):
+        # directions rotate with the mesh (up to sign; not compared at near-umbilics)
+        gap = np.abs(a.kmax - a.kmin) > 1e-3 * np.abs(a.H)
+        cos = np.abs(np.einsum("ij,ij->i", a.dmax @ Q.T, b.dmax))
+        np.testing.assert_allclose(cos[gap], 1, atol=1e-6)
+
+
+@pytest.mark.parametrize("method", curvlib.METHODS)
+def test_scale(method, bumpy):
+    V, F = bumpy
+    a = curvlib.curvature(V, F, method)
+    b = curvlib.curvature(3.0 * V, F, method)
+    np.testing.assert_allclose(b.kmin, a.kmin / 3, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(b.kmax, a.kmax / 3, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(b.K, a.K / 9, rtol=1e-9, atol=1e-12)
+
+
+@pytest.mark.parametrize("method", curvlib.METHODS)
+def test_orientation_flip_negates_and_swaps(method, bumpy):
+    V, F = bumpy
+    a = curvlib.curvature(V, F, method)
+    b = curvlib.curvature(V, F[:, ::-1], method)
+    np.testing.assert_allclose(b.kmin, -a.kmax, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(b.kmax, -a.kmin, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(b.H, -a.H, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(b.K, a.K, rtol=1e-9, atol=1e-12)
+
+
+@pytest.mark.parametrize("method", TENSOR)
+def test_torus_directions(method):
+    m = torus(24)
+    c = curvlib.curvature(m.V, m.F, method)
+    cos = np.abs(np.einsum("ij,ij->i", c.dmax, m.dmax))
+    assert cos.min() > (0.9 if method == "taubin" else 0.999)
+
+
+@pytest.mark.parametrize("method", TENSOR)
+def test_awkward_mesh(method):
+    # a 5 x 5 patch of z = 0.1 (x^2 + y^2) (boundary), plus an unreferenced vertex
+    # and a degenerate zero-area face glued to an interior edge's end points
+    x, y = np.meshgrid(np.linspace(-1, 1, 7), np.linspace(-1, 1, 7), indexing="ij")
+    V = np.c_[x.ravel(), y.ravel(), 0.1 * (x * x + y * y).ravel()]
+    F = curvlib.shapes.grid_faces(7, 7, periodic_u=False, periodic_v=False)
+    mid = 0.5 * (V[24] + V[25])                     # on the segment 24-25: a zero-area face
+    V = np.vstack([V, mid, [9.0, 9, 9]])             # 49: the collinear point, 50: unreferenced
+    F = np.vstack([F, [24, 49, 25]])
+    c = curvlib.curvature(V, F, method)
+    assert all(len(x) == len(V) for x in c)
+    # documented NaN: the unreferenced vertex; vertex 49 has only a degenerate face
+    assert np.isnan(c.kmin[50]) and np.isnan(c.dmin[50]).all()
+    finite = np.isfinite(c.kmin)
+    assert finite[:49].all(), np.flatnonzero(~finite[:49])      # boundary: one-sided values, not NaN
+    assert np.isfinite(c.dmin[:49]).all() and np.isfinite(c.K[:49]).all()
+    assert not np.isinf(np.concatenate([c.K, c.H, c.kmin, c.kmax])).any()
+    # centre vertex: z = 0.1 r^2 has |kmin| = |kmax| = 0.2 at the origin; with upward
+    # normals (side = +1) the normal points to the centre of curvature: H = -0.2
+    side = np.sign(curvlib.face_normals(V, F)[:, 2].sum())
+    tol = 0.1 if method == "taubin" else 0.02
+    assert abs(c.H[24] + side * 0.2) < tol, c.H[24]
+
+
+def test_hk_methods_on_the_awkward_mesh():
+    x, y = np.meshgrid(np.linspace(-1, 1, 5), np.linspace(-1, 1, 5), indexing="ij")
+    V = np.c_[x.ravel(), y.ravel(), 0.1 * (x * x + y * y).ravel()]
+    V = np.vstack([V, [9.0, 9, 9]])
+    F = curvlib.shapes.grid_faces(5, 5, periodic_u=False, periodic_v=False)
+    c = curvlib.curvature(V, F, "cotan")
+    assert c.kmin[25] == 0 and c.K[25] == 0          # unreferenced: 0, as mean_curvature
+    assert np.isfinite(c.kmin).all() and np.isnan(c.dmin).all()
+
+
+def test_errors():
+    s = curvlib.shapes.icosphere(1)
+    with pytest.raises(curvlib.MeshError, match="unknown curvature method 'libigl'; choose one of cotan, dihedral, "
+                                                "taubin, rusinkiewicz, quadric, normal_cycle, corrected"):
+        curvlib.curvature(s.V, s.F, "libigl")
+    with pytest.raises(curvlib.MeshError, match="method 'quadric' does not take option.s. radius; its options are rings, normals"):
+        curvlib.curvature(s.V, s.F, "quadric", radius=2)
+    with pytest.raises(curvlib.MeshError, match="method 'taubin' takes no options; got rings"):
+        curvlib.curvature(s.V, s.F, "taubin", rings=2)
+    with pytest.raises(curvlib.MeshError, match="V must have shape"):
+        curvlib.curvature(s.V[:, :2], s.F)
