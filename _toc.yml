@@ -7,6 +7,7 @@ parts:
   - caption: Approximating curvature (§5.7)
     chapters:
       - file: book/gaussian-curvature
+      - file: book/mean-curvature
   - caption: Reference
     chapters:
       - file: book/api

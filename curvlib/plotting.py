@@ -32,6 +32,9 @@ from .check_mesh import MeshError, check_mesh  # noqa: E402
 __all__ = ["to_pyvista", "curvature_figure", "interactive_view", "InteractiveView", "views_dir"]
 
 pv.OFF_SCREEN = True
+if "PYVISTA_JUPYTER_BACKEND" not in os.environ:
+    # a static PNG in notebooks; the interactive views are curvlib's own (interactive_view)
+    pv.set_jupyter_backend("static")
 
 
 def to_pyvista(V, F, **point_arrays):
@@ -113,8 +116,9 @@ def curvature_figure(V, F, values, *, name="K", cmap="RdBu_r", clim=None, symmet
     p.set_background("white")
     p.add_mesh(mesh, scalars=name, cmap=cmap, clim=clim, smooth_shading=True, show_edges=show_edges,
                edge_color="#555555", line_width=0.5,
-               scalar_bar_args=dict(title=name, color="black", vertical=False, position_x=0.25,
-                                    position_y=0.03, width=0.5, height=0.08, fmt="%.2g"))
+               scalar_bar_args=dict(title=name, color="black", vertical=True, position_x=0.86,
+                                    position_y=0.12, width=0.06, height=0.72, fmt="%.2g",
+                                    title_font_size=14, label_font_size=12, n_labels=5))
     if camera is not None:
         p.camera_position = camera
     p.camera.zoom(zoom)
