@@ -56,7 +56,7 @@ def curvature(V, F, method="rusinkiewicz", **options):
     method                  what                                     options (default)
     ======================  =======================================  ===============================
     ``"cotan"``             H cotan (Prop. 5.7), K angle defect,     ``area`` ("mixed")
-                            ``kmin, kmax = H -/+ sqrt(max(H^2-K,0))``
+                            kmin, kmax = H -/+ sqrt(H^2 - K)
     ``"dihedral"``          as "cotan" with the edge (dihedral) H    ``area`` ("mixed")
     ``"taubin"``            Taubin 1995 (§5.7.1)                     none
     ``"rusinkiewicz"``      Rusinkiewicz 2004 (§5.7.1), default      ``normals`` (Max), ``area``
