@@ -42,6 +42,10 @@ from .dihedral_angles import dihedral_angles
 from .mean_curvature import MEAN_CURVATURE_METHODS, mean_curvature
 from .orientation_consistent import MisorientedEdges, misoriented_edges, orientation_consistent
 from .oriented_faces import oriented_faces
+from .principal_curvatures_from_hk import PrincipalCurvatures, principal_curvatures_from_hk
+from .read_mesh import MESH_FORMATS, read_mesh
+from .write_mesh import write_mesh
+from .as_mesh import as_mesh
 
 # curvature tensor estimators (§5.7.1) and the one API
 from .face_second_fundamental_forms import FaceSecondFundamentalForms, face_second_fundamental_forms
@@ -64,6 +68,7 @@ __all__ = [
     "face_normals", "VERTEX_NORMAL_WEIGHTINGS", "vertex_normals", "cotan_laplacian", "cotan_laplacian_intrinsic",
     "MASS_MATRIX_KINDS", "mass_matrix", "mean_curvature_normal", "dihedral_angles", "MEAN_CURVATURE_METHODS", "mean_curvature",
     "MisorientedEdges", "misoriented_edges", "orientation_consistent", "oriented_faces",
+    "PrincipalCurvatures", "principal_curvatures_from_hk", "MESH_FORMATS", "read_mesh", "write_mesh", "as_mesh",
     "FaceSecondFundamentalForms", "face_second_fundamental_forms", "taubin_curvature", "rusinkiewicz_curvature",
     "quadric_curvature", "normal_cycle_curvature", "corrected_curvature", "METHODS", "Curvature", "curvature",
 ]

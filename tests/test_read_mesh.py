@@ -1,0 +1,212 @@
+"""read_mesh: every format round-trips; polygons, STL merging, and one test per error message."""
+
+import numpy as np
+import pytest
+
+import curvlib
+from curvlib import MeshError
+
+
+@pytest.fixture
+def sphere():
+    s = curvlib.shapes.icosphere(1, radius=1.3)
+    return s.V, s.F
+
+
+@pytest.mark.parametrize("ext,binary", [("ply", True), ("ply", False), ("obj", True), ("off", True)])
+def test_exact_round_trip(tmp_path, sphere, ext, binary):
+    V, F = sphere
+    path = tmp_path / f"m.{ext}"
+    curvlib.write_mesh(path, V, F, binary=binary)
+    V2, F2 = curvlib.read_mesh(path)
+    np.testing.assert_array_equal(V2, V)      # 17 significant digits or raw float64: bit-for-bit
+    np.testing.assert_array_equal(F2, F)
+
+
+@pytest.mark.parametrize("binary", [True, False])
+def test_stl_round_trip_merges_duplicated_corners(tmp_path, sphere, binary):
+    V, F = sphere
+    V = V.astype(np.float32).astype(np.float64)   # STL stores float32
+    path = tmp_path / "m.STL"                      # extensions are case-insensitive
+    curvlib.write_mesh(path, V, F, binary=binary)
+    V2, F2 = curvlib.read_mesh(path)
+    assert len(V2) == len(V)                       # 3 corners per facet merged back to 42 vertices
+    np.testing.assert_array_equal(V2[F2], V[F])   # same triangles, same corner order
+    _, first = np.unique(F.ravel(), return_index=True)
+    np.testing.assert_array_equal(V2, V[F.ravel()[np.sort(first)]])   # vertices in order of first appearance
+
+
+def test_stl_negative_zero_merges_and_collapsed_facets_dropped(tmp_path):
+    tri = np.array([[[0.0, 0, 0], [1, 0, 0], [0, 1, 0]], [[-0.0, 0, 0], [0, 1, 0], [0, 0, 1]], [[1, 0, 0], [1, 0, 0], [0, 0, 1]]])
+    rec = np.zeros(3, dtype=np.dtype([("n", "<f4", 3), ("p", "<f4", (3, 3)), ("a", "<u2")]))
+    rec["p"] = tri
+    path = tmp_path / "t.stl"
+    path.write_bytes(b"solid but actually binary".ljust(80) + np.uint32(3).tobytes() + rec.tobytes())
+    V, F = curvlib.read_mesh(path)
+    assert len(V) == 4 and F.tolist() == [[0, 1, 2], [0, 2, 3]]
+
+
+def test_obj_polygons_negative_indices_and_slashes(tmp_path):
+    path = tmp_path / "q.obj"
+    path.write_text("# a quad, then a triangle by relative indices\nmtllib x.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+                    "vn 0 0 1\nvt 0 0\ng part\nf 1/1/1 2/1/1 3//1 4\nv 2 0 0\nf -1 -4 -3\nl 1 2\n")
+    V, F = curvlib.read_mesh(path)
+    assert len(V) == 5
+    assert F.tolist() == [[0, 1, 2], [0, 2, 3], [4, 1, 2]]
+
+
+def test_obj_pentagon_fan(tmp_path):
+    path = tmp_path / "p.obj"
+    path.write_text("v 0 0 0\nv 1 0 0\nv 2 1 0\nv 1 2 0\nv 0 1 0\nf 1 2 3 4 5\nf -5 -3 -2\n")
+    V, F = curvlib.read_mesh(path)
+    assert F.tolist() == [[0, 1, 2], [0, 2, 3], [0, 3, 4], [0, 2, 3]]
+
+
+def test_off_with_comments_and_quads(tmp_path):
+    path = tmp_path / "q.off"
+    path.write_text("OFF # header\n# comment\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3 255 0 0\n")
+    V, F = curvlib.read_mesh(path)
+    assert F.tolist() == [[0, 1, 2], [0, 2, 3]]
+
+
+def test_ply_binary_mixed_polygons_and_point_data(tmp_path):
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [2, 0, 0]])
+    H = np.arange(5.0)
+    header = ("ply\nformat binary_little_endian 1.0\nelement vertex 5\nproperty float x\nproperty float y\n"
+              "property float z\nproperty float H\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n")
+    verts = np.column_stack([V, H]).astype("<f4").tobytes()
+    faces = (np.uint8(4).tobytes() + np.array([0, 1, 2, 3], "<i4").tobytes()
+             + np.uint8(3).tobytes() + np.array([1, 4, 2], "<i4").tobytes())
+    path = tmp_path / "mixed.ply"
+    path.write_bytes(header.encode() + verts + faces)
+    V2, F2, data = curvlib.read_mesh(path, point_data=True)
+    np.testing.assert_array_equal(V2, V)
+    assert F2.tolist() == [[0, 1, 2], [0, 2, 3], [1, 4, 2]]
+    np.testing.assert_array_equal(data["H"], H)
+
+
+def test_ply_point_data_round_trip(tmp_path, sphere):
+    V, F = sphere
+    H = curvlib.mean_curvature(V, F)
+    for binary in (True, False):
+        path = tmp_path / f"d{binary}.ply"
+        curvlib.write_mesh(path, V, F, point_data={"H": H, "K": 2 * H}, binary=binary)
+        _, _, data = curvlib.read_mesh(path, point_data=True)
+        np.testing.assert_array_equal(data["H"], H)
+        np.testing.assert_array_equal(data["K"], 2 * H)
+
+
+# ---- one test per error message ---------------------------------------------------------------
+
+def _err(path, pattern):
+    with pytest.raises(MeshError, match=pattern):
+        curvlib.read_mesh(path)
+
+
+def test_error_unknown_extension(tmp_path):
+    _err(tmp_path / "m.vtk", r"m\.vtk: unknown mesh format '\.vtk'; read_mesh knows \.obj, \.ply, \.off, \.stl")
+
+
+def test_error_missing_file_is_file_not_found(tmp_path):
+    with pytest.raises(FileNotFoundError):
+        curvlib.read_mesh(tmp_path / "nope.obj")
+
+
+@pytest.mark.parametrize("ext", ["obj", "ply", "off", "stl"])
+def test_error_empty_file(tmp_path, ext):
+    (tmp_path / f"e.{ext}").write_text("  \n")
+    _err(tmp_path / f"e.{ext}", rf"e\.{ext}: the file is empty")
+
+
+def test_error_no_faces(tmp_path):
+    (tmp_path / "v.obj").write_text("v 0 0 0\nv 1 0 0\n")
+    _err(tmp_path / "v.obj", r"v\.obj: the file has no faces")
+
+
+def test_error_obj_bad_coordinates_names_line(tmp_path):
+    (tmp_path / "b.obj").write_text("v 0 0 0\nv 1 zero 0\nv 0 1 0\nf 1 2 3\n")
+    _err(tmp_path / "b.obj", r"b\.obj, line 2: cannot read the vertex coordinates '1 zero 0'")
+
+
+def test_error_obj_too_few_coordinates(tmp_path):
+    (tmp_path / "b.obj").write_text("v 0 0 0\nv 1 0\nv 0 1 0\nf 1 2 3\n")
+    _err(tmp_path / "b.obj", r"b\.obj, line 2: a vertex needs 3 coordinates; got 1 0")
+
+
+def test_error_obj_bad_face_and_zero_index(tmp_path):
+    (tmp_path / "b.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n")
+    _err(tmp_path / "b.obj", r"b\.obj, line 4: cannot read the face indices '1 2 x'")
+    (tmp_path / "z.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n")
+    _err(tmp_path / "z.obj", r"z\.obj, line 4: OBJ indices start at 1; got 0")
+
+
+def test_error_face_with_two_vertices(tmp_path):
+    (tmp_path / "b.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2\n")
+    _err(tmp_path / "b.obj", r"b\.obj, line 5: a face needs at least 3 vertices; got 2")
+
+
+def test_error_index_out_of_range(tmp_path):
+    (tmp_path / "b.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n")
+    _err(tmp_path / "b.obj", r"b\.obj, line 5: face refers to a vertex that does not exist \(the file has 3 vertices\)")
+
+
+def test_error_repeated_vertex_is_check_mesh_with_file_name(tmp_path):
+    (tmp_path / "b.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2\n")
+    _err(tmp_path / "b.obj", r"b\.obj: 1 face repeats a vertex, e\.g\. face 0")
+
+
+def test_error_off_header_and_truncation(tmp_path):
+    (tmp_path / "h.off").write_text("PLY\n3 1 0\n")
+    _err(tmp_path / "h.off", r"h\.off, line 1: an OFF file must start with 'OFF'")
+    (tmp_path / "t.off").write_text("OFF\n3 1 0\n0 0 0\n1 0 0\n")
+    _err(tmp_path / "t.off", r"t\.off: truncated: the header announces 3 vertices and 1 faces, but only 2 data lines follow")
+    (tmp_path / "c.off").write_text("OFF\nthree 1 0\n")
+    _err(tmp_path / "c.off", r"c\.off, line 2: expected the counts 'vertices faces edges'; got 'three 1 0'")
+    (tmp_path / "f.off").write_text("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n")
+    _err(tmp_path / "f.off", r"f\.off, line 6: the face announces 4 vertices but lists 3")
+
+
+def test_error_truncated_binary_ply(tmp_path, sphere):
+    V, F = sphere
+    path = tmp_path / "m.ply"
+    curvlib.write_mesh(path, V, F)
+    raw = path.read_bytes()
+    path.write_bytes(raw[:len(raw) // 3])
+    _err(path, r"m\.ply: truncated in the vertex element: 42 records of 24 bytes need 1008 bytes")
+    path.write_bytes(raw[:-5])
+    _err(path, r"m\.ply: truncated in the face element at face 79 of 80")
+
+
+def test_error_ply_header(tmp_path):
+    (tmp_path / "a.ply").write_text("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n")
+    _err(tmp_path / "a.ply", r"a\.ply: a PLY mesh needs 'vertex' and 'face' elements; the header has \['vertex'\]")
+    (tmp_path / "b.ply").write_text("ply\nformat binary_pdp 1.0\nend_header\n")
+    _err(tmp_path / "b.ply", r"b\.ply: unsupported PLY format 'binary_pdp'")
+    (tmp_path / "c.ply").write_text("ply\nformat ascii 1.0\nelement vertex 3\nproperty float\nend_header\n")
+    _err(tmp_path / "c.ply", r"c\.ply, line 4: malformed PLY property 'property float'")
+    (tmp_path / "d.ply").write_text("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n")
+    _err(tmp_path / "d.ply", r"d\.ply: not a PLY file \(no end_header line\)")
+    (tmp_path / "e.ply").write_text("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nelement face 1\n"
+                                    "property list uchar int vertex_indices\nend_header\n0\n1\n2\n3 0 1 2\n")
+    _err(tmp_path / "e.ply", r"e\.ply: the PLY vertex element has no y, z properties")
+
+
+def test_error_truncated_ascii_ply(tmp_path, sphere):
+    V, F = sphere
+    path = tmp_path / "a.ply"
+    curvlib.write_mesh(path, V, F, binary=False)
+    path.write_text("\n".join(path.read_text().splitlines()[:-3]) + "\n")
+    _err(path, r"a\.ply: truncated: the header announces 80 face lines, only 77 follow")
+
+
+def test_error_stl(tmp_path, sphere):
+    V, F = sphere
+    path = tmp_path / "m.stl"
+    curvlib.write_mesh(path, V, F)
+    path.write_bytes(path.read_bytes()[:-10])
+    _err(path, r"m\.stl: binary STL of the wrong size: the header announces 80 facets \(4084 bytes\) but the file has 4074 bytes")
+    curvlib.write_mesh(path, V, F, binary=False)
+    path.write_text("\n".join(path.read_text().splitlines()[:-4]) + "\n")
+    _err(path, r"m\.stl: ASCII STL with 80 facets but 239 vertex lines")
+    (tmp_path / "s.stl").write_bytes(b"short")
+    _err(tmp_path / "s.stl", r"s\.stl: neither an ASCII STL")
