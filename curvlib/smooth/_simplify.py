@@ -62,8 +62,19 @@ def sqrt_of(expr, positive=()):
     return drop_abs(out, positive)
 
 
-def tidy(expr, positive=()):
+MAX_OPS = 120
+"""Expressions with more operations than this are not given to ``sympy.simplify`` (too slow)."""
+
+
+def tidy(expr, positive=(), max_ops=None):
     """Simplify `expr` (``sympy.simplify``), then drop ``Abs`` of the known-positive factors.
+
+    ``sympy.simplify`` takes seconds to minutes on large expressions, so
+    expressions with more than `max_ops` (default :data:`MAX_OPS`)
+    operations only get ``factor_terms``: still correct, just not pretty.
+    A simplification that brings in functions the input did not have (such
+    as ``sin(3t/2)/sin(t/2)`` for ``1 + 2 cos t``, which is 0/0 at
+    ``t = 0``) is rejected the same way.
 
     Examples
     --------
@@ -76,4 +87,11 @@ def tidy(expr, positive=()):
     expr = drop_abs(sp.sympify(expr), positive)
     if expr.is_number or expr.is_Symbol:
         return expr
-    return drop_abs(sp.simplify(expr), positive)
+    if sp.count_ops(expr) > (MAX_OPS if max_ops is None else max_ops):
+        return drop_abs(sp.factor_terms(expr), positive)
+    out = sp.simplify(expr)
+    if out.atoms(sp.Function) - expr.atoms(sp.Function):
+        # e.g. sin(3t/2)/sin(t/2) for 1 + 2 cos(t): new functions may bring removable
+        # singularities (0/0 at t = 0) into numeric evaluation; keep the safe form
+        out = sp.factor_terms(expr)
+    return drop_abs(out, positive)

@@ -4,10 +4,15 @@ Parameters may be numbers or sympy symbols (declare them ``positive=True``).
 Each function documents its parametrisation, the parameter domain on which
 the surface is regular, and the orientation of ``n = X_u x X_v / |.|``:
 closed surfaces (sphere, ellipsoid, torus) are oriented outward, so convex
-parts have positive curvature (curvlib convention). :data:`DOMAINS` gives a
+parts have positive curvature (curvlib convention). The constructors are
+memoised: the same arguments return the same surface object, whose
+simplified quantities are cached, so asking twice costs nothing (treat the
+surfaces as immutable). :data:`DOMAINS` gives a
 ``(u, v)`` rectangle and the periodic flags for meshing with
 :func:`curvlib.shapes.sample`.
 """
+
+from functools import lru_cache
 
 import sympy as sp
 
@@ -49,6 +54,7 @@ def _f(x):
     return f"{float(x):g}" if isinstance(x, sp.Float) else str(x)
 
 
+@lru_cache(maxsize=None)
 def sphere(R=1):
     """Sphere of radius R, ``R (sin u cos v, sin u sin v, cos u)``; u polar, v azimuth.
 
@@ -67,6 +73,7 @@ def sphere(R=1):
                              (_u, _v), positive=[sp.sin(_u), R], name=f"sphere(R={_f(R)})")
 
 
+@lru_cache(maxsize=None)
 def ellipsoid(a=1, b=1, c=1):
     """Ellipsoid ``(a sin u cos v, b sin u sin v, c cos u)`` with semi-axes a, b, c.
 
@@ -85,6 +92,7 @@ def ellipsoid(a=1, b=1, c=1):
                              (_u, _v), positive=[sp.sin(_u), a, b, c], name=f"ellipsoid(a={_f(a)}, b={_f(b)}, c={_f(c)})")
 
 
+@lru_cache(maxsize=None)
 def torus(R=2, r=1):
     """Torus ``((R + r cos v) cos u, (R + r cos v) sin u, r sin v)``, as :func:`curvlib.shapes.torus`.
 
@@ -106,6 +114,7 @@ def torus(R=2, r=1):
                              positive=[rho, R, r], name=f"torus(R={_f(R)}, r={_f(r)})")
 
 
+@lru_cache(maxsize=None)
 def cylinder(R=1):
     """Cylinder ``(R cos u, R sin u, v)``; outward normal; ``kmin = K = 0``, ``kmax = 1/R``.
 
@@ -121,6 +130,7 @@ def cylinder(R=1):
                              name=f"cylinder(R={_f(R)})")
 
 
+@lru_cache(maxsize=None)
 def cone(alpha=sp.pi / 4):
     """Cone of half-angle alpha, ``v (sin(alpha) cos u, sin(alpha) sin u, cos(alpha))``, ``v > 0``.
 
@@ -139,6 +149,7 @@ def cone(alpha=sp.pi / 4):
                              (_u, _vp), positive=[sp.sin(a), sp.cos(a)], name=f"cone(alpha={_f(a)})")
 
 
+@lru_cache(maxsize=None)
 def elliptic_paraboloid(a=1, b=1):
     """Graph ``z = x^2/a^2 + y^2/b^2``, upward normal (into the bowl: negative H).
 
@@ -154,6 +165,7 @@ def elliptic_paraboloid(a=1, b=1):
     return graph(_x ** 2 / a ** 2 + _y ** 2 / b ** 2, _x, _y, name=f"elliptic_paraboloid(a={_f(a)}, b={_f(b)})")
 
 
+@lru_cache(maxsize=None)
 def hyperbolic_paraboloid(a=1, b=1):
     """Graph ``z = x^2/a^2 - y^2/b^2`` (a saddle), upward normal.
 
@@ -168,6 +180,7 @@ def hyperbolic_paraboloid(a=1, b=1):
     return graph(_x ** 2 / a ** 2 - _y ** 2 / b ** 2, _x, _y, name=f"hyperbolic_paraboloid(a={_f(a)}, b={_f(b)})")
 
 
+@lru_cache(maxsize=None)
 def monkey_saddle():
     """Graph ``z = x^3 - 3 x y^2``, upward normal; a flat umbilic (``K = H = 0``) at the origin.
 
@@ -187,6 +200,7 @@ def _conjugate_pair(c):
     return helicoid, catenoid
 
 
+@lru_cache(maxsize=None)
 def catenoid(c=1):
     """Catenoid ``c (cosh v cos u, cosh v sin u, v)``; normal away from the axis; minimal (H = 0).
 
@@ -205,6 +219,7 @@ def catenoid(c=1):
                              name=f"catenoid(c={_f(c)})")
 
 
+@lru_cache(maxsize=None)
 def helicoid(c=1):
     """Helicoid ``c (sinh v sin u, -sinh v cos u, u)`` (conjugate to :func:`catenoid`); minimal.
 
@@ -223,6 +238,7 @@ def helicoid(c=1):
                              name=f"helicoid(c={_f(c)})")
 
 
+@lru_cache(maxsize=None)
 def catenoid_helicoid(t):
     """The associate family ``X_t = cos(t) helicoid + sin(t) catenoid`` (c = 1).
 
@@ -245,6 +261,7 @@ def catenoid_helicoid(t):
     return ParametricSurface(tuple(X), (_u, _v), positive=[sp.cosh(_v)], name=f"catenoid_helicoid(t={_f(t)})")
 
 
+@lru_cache(maxsize=None)
 def enneper():
     """Enneper's minimal surface ``(u - u^3/3 + u v^2, v - v^3/3 + v u^2, u^2 - v^2)``.
 
@@ -261,6 +278,7 @@ def enneper():
     return ParametricSurface(X, (_u, _v), positive=[1 + _u ** 2 + _v ** 2], name="enneper")
 
 
+@lru_cache(maxsize=None)
 def pseudosphere():
     """Beltrami's pseudosphere ``(sech v cos u, sech v sin u, v - tanh v)``, ``v > 0``.
 
