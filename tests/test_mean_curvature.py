@@ -141,3 +141,20 @@ def test_boundary_vertices_are_one_sided(method):
     # measured 0.20 .. 0.81 (cotan: normal part of the area gradient) and 0.51 .. 0.77 (dihedral)
     assert np.isfinite(H[boundary]).all()
     assert (H[boundary] > 0.15).all() and (H[boundary] < 0.9).all()
+
+
+def test_non_manifold_vertex_two_tetrahedra_touching():
+    # two tetrahedra sharing only vertex 0 (a "bowtie" vertex): every edge is manifold
+    T = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    Ft = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    V = np.vstack([T, -T[1:]])
+    F = np.vstack([Ft, np.where(Ft == 0, 0, Ft + 3)[:, ::-1]])   # the point reflection reverses orientation
+    one = curvlib.mean_curvature(T, Ft, method="dihedral", integrated=True)[0]
+    Hd = curvlib.mean_curvature(V, F, method="dihedral", integrated=True)
+    # dihedral: the edge sums simply add up at the shared vertex
+    np.testing.assert_allclose(Hd[0], 2 * one, rtol=1e-14)
+    # cotan: the two area gradients and the two Max normals point in opposite directions and cancel;
+    # the vertex normal is then the zero vector (documented) and H is 0, finite, not NaN
+    Hc = curvlib.mean_curvature(V, F, integrated=True)
+    assert np.isfinite(Hc).all() and abs(Hc[0]) < 1e-15
+    np.testing.assert_allclose(Hc[1:4], curvlib.mean_curvature(T, Ft, integrated=True)[1:], rtol=1e-14)
