@@ -57,9 +57,12 @@ sphinx:
     html_static_path: [_vendor, book/_static]
     html_css_files: [curvlib.css]
     mathjax_path: mathjax/tex-svg-full.js
+    # RequireJS resolves the widget manager (and the fonts it loads) against
+    # _static/ (curvlib-require-config.js), where `make vendor` put them
     nb_ipywidgets_js:
       require.min.js: {}
-      html-manager/embed-amd.js: {}
+      curvlib-require-config.js: {}
+      "@jupyter-widgets/html-manager/dist/embed-amd.js": {}
     mathjax3_config:
       tex:
         tags: ams

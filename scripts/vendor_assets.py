@@ -15,7 +15,7 @@ nm, out = root / "node_modules", root / "_vendor"
 copies = {
     nm / "mathjax" / "es5": out / "mathjax",
     nm / "requirejs" / "require.js": out / "require.min.js",
-    nm / "@jupyter-widgets" / "html-manager" / "dist": out / "html-manager",
+    nm / "@jupyter-widgets" / "html-manager" / "dist": out / "@jupyter-widgets" / "html-manager" / "dist",
 }
 missing = [str(src) for src in copies if not src.exists()]
 if missing:

@@ -69,7 +69,7 @@ def test_page_renders_offline(built_book, browser, page):
            if msg.type == "error" else None)
     url = (built_book / f"{page}.html").as_uri()
     tab.goto(url, wait_until="load")
-    if tab.locator("script[src*='mathjax']").count():
+    if tab.locator("script[src*='mathjax/tex-']").count():
         tab.wait_for_function("() => window.MathJax && MathJax.startup && MathJax.startup.promise", timeout=30000)
         tab.evaluate("() => MathJax.startup.promise")
 
@@ -91,6 +91,20 @@ def test_page_renders_offline(built_book, browser, page):
         ok = img.evaluate("e => e.complete && e.naturalWidth > 0")
         assert ok, f"{page}: image {i} ({img.get_attribute('src')}) did not load"
         assert not _blank(img.screenshot()), f"{page}: image {i} is blank"
+
+    # widgets: every embedded widget view was rendered by the (local) widget manager
+    n_views = tab.locator("script[type='application/vnd.jupyter.widget-view+json']").count()
+    if n_views:
+        tab.wait_for_function(f"() => document.querySelectorAll('.jupyter-widgets').length >= {n_views}", timeout=30000)
+
+    # animations (matplotlib to_jshtml): stepping a frame changes the picture, without a kernel
+    for i in range(tab.locator("div.animation").count()):
+        anim = tab.locator("div.animation").nth(i)
+        anim.scroll_into_view_if_needed()
+        before = anim.locator("img").get_attribute("src")
+        anim.locator("button[title='Next frame']").click()
+        tab.wait_for_timeout(200)
+        assert anim.locator("img").get_attribute("src") != before, f"{page}: animation {i} does not step"
 
     # 3D views: rendered, not blank, and they respond to a mouse drag
     for i in range(tab.locator("iframe.curvlib-3d").count()):

@@ -46,10 +46,10 @@ DEFECTS = {
 
 def _build(tmp_path, extra):
     book = tmp_path / "book"
-    (book / "_static").mkdir(parents=True)
+    book.mkdir()
     shutil.copy(ROOT / "_config.yml", tmp_path / "_config.yml")
     shutil.copytree(ROOT / "book" / "_ext", book / "_ext")
-    shutil.copy(ROOT / "book" / "_static" / "curvlib.css", book / "_static")
+    shutil.copytree(ROOT / "book" / "_static", book / "_static")
     (book / "references.bib").write_text((ROOT / "book" / "references.bib").read_text())
     (tmp_path / "_vendor").mkdir()
     (tmp_path / "_build" / ".views").mkdir(parents=True)
