@@ -244,7 +244,7 @@ def catenoid_helicoid(t):
 
     ``t = 0`` is the helicoid, ``t = pi/2`` the catenoid. For every t:
     ``I = cosh^2 v (du^2 + dv^2)``, ``K = -1/cosh^4 v`` and ``H = 0`` are the
-    same, while ``II = [[-cos t, sin t], [sin t, cos t]]`` up to sign conventions
+    same, while ``II = [[sin t, -cos t], [-cos t, -sin t]]`` (curvlib sign)
     changes with t: K and H do not determine a surface (erratum 19).
 
     Examples
