@@ -14,12 +14,14 @@ export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 export PIP_DISABLE_PIP_VERSION_CHECK := 1
 
-.PHONY: book test setup setup-test vendor test-lib test-book serve student clean freeze help
+.PHONY: book test setup setup-test vendor test-lib serve student notebooks clean freeze help
 
 help:
 	@echo "make book   build the book into _build/html (sets everything up first)"
 	@echo "make test   run every test: library, doctests, strict book build, browser"
 	@echo "make test-lib   only the library tests and doctests (fast)"
+	@echo "make student    the student edition (no solutions) into _build/student"
+	@echo "make notebooks  .ipynb of every page, student and instructor, into _build/notebooks"
 	@echo "make serve  serve _build/html on http://127.0.0.1:8000"
 	@echo "make clean  remove _build, _vendor (keeps .venv and node_modules)"
 
@@ -54,6 +56,12 @@ vendor: _vendor/.stamp
 
 book: setup
 	$(BIN)/python scripts/build_book.py
+
+student: setup
+	$(BIN)/python scripts/student_edition.py book
+
+notebooks: setup
+	$(BIN)/python scripts/student_edition.py notebooks
 
 test: setup-test
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python -m pytest

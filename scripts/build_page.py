@@ -23,6 +23,7 @@ root = pathlib.Path(__file__).resolve().parent.parent
 ap = argparse.ArgumentParser()
 ap.add_argument("pages", nargs="+")
 ap.add_argument("--out")
+ap.add_argument("--student", action="store_true", help="strip solutions and hide them, as `make student` does")
 args = ap.parse_args()
 
 work = pathlib.Path(args.out or tempfile.mkdtemp(prefix="curvlib-page-"))
@@ -46,6 +47,13 @@ for src in (root / "book").glob("*.md"):
     shutil.copy(src, work / "book" / src.name)
 for page in args.pages:
     shutil.copy(root / page, work / page)
+if args.student:
+    sys.path.insert(0, str(root / "scripts"))
+    from student_edition import strip_solutions
+
+    for page in (work / "book").glob("*.md"):
+        page.write_text(strip_solutions(page.read_text())[0])
+    config["sphinx"]["config"]["hide_solutions"] = True
 toc = yaml.safe_load((root / "_toc.yml").read_text())
 listed = {toc["root"]} | {c["file"] for part in toc.get("parts", []) for c in part.get("chapters", [])}
 new = [n for n in names if n not in listed]

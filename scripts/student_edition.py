@@ -1,0 +1,114 @@
+"""The student edition: the book with every solution removed, and notebooks to download.
+
+    python scripts/student_edition.py book        # build _build/student/html
+    python scripts/student_edition.py notebooks   # write _build/notebooks/{student,instructor}/*.ipynb
+
+The student sources are a copy of the book in _build/student-src/ in which
+every ``{solution}`` block and every gated ``{solution-start}`` ...
+``{solution-end}`` region (text *and* code cells) is cut out, so the
+solutions are absent from the HTML, from the page sources the download
+button offers, and from the notebooks. The build also sets sphinx-exercise's
+``hide_solutions: true`` as a second line of defence.
+"""
+
+import os
+import pathlib
+import re
+import shutil
+import subprocess
+import sys
+
+import yaml
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+FENCE = re.compile(r"^(`{3,}|:{3,})\{(solution|solution-start|solution-end)\}")
+
+
+def strip_solutions(text):
+    """Remove solution blocks from a MyST document; returns (text, number removed)."""
+    lines, out, i, removed = text.splitlines(keepends=True), [], 0, 0
+    while i < len(lines):
+        m = FENCE.match(lines[i])
+        if not m:
+            out.append(lines[i])
+            i += 1
+            continue
+        fence, kind = m.group(1), m.group(2)
+        if kind == "solution-end":  # stray end marker
+            i = _skip_block(lines, i, fence)
+            continue
+        removed += 1
+        if kind == "solution":
+            i = _skip_block(lines, i, fence)
+            continue
+        # gated: skip everything up to and including the solution-end block
+        j = i + 1
+        while j < len(lines) and not re.match(r"^(`{3,}|:{3,})\{solution-end\}", lines[j]):
+            j += 1
+        if j == len(lines):
+            raise ValueError("a {solution-start} block has no matching {solution-end}")
+        i = _skip_block(lines, j, FENCE.match(lines[j]).group(1))
+    return "".join(out), removed
+
+
+def _skip_block(lines, start, fence):
+    """Index after the fenced block that opens at `start`."""
+    j = start + 1
+    while j < len(lines) and lines[j].rstrip() != fence:
+        j += 1
+    return j + 1
+
+
+def student_sources():
+    src = ROOT / "_build" / "student-src"
+    shutil.rmtree(src, ignore_errors=True)
+    (src / "_build" / ".views" / "views").mkdir(parents=True)
+    shutil.copytree(ROOT / "book", src / "book", ignore=shutil.ignore_patterns("*.ipynb", ".ipynb_checkpoints"))
+    total = 0
+    for page in (src / "book").rglob("*.md"):
+        text, n = strip_solutions(page.read_text())
+        page.write_text(text)
+        total += n
+    config = yaml.safe_load((ROOT / "_config.yml").read_text())
+    config["title"] = config["title"] + " (student edition)"
+    config["sphinx"]["config"]["hide_solutions"] = True
+    (src / "_config.yml").write_text(yaml.safe_dump(config, sort_keys=False, allow_unicode=True))
+    shutil.copy(ROOT / "_toc.yml", src / "_toc.yml")
+    if not (src / "_vendor").exists():
+        os.symlink(ROOT / "_vendor", src / "_vendor")
+    return src, total
+
+
+def build():
+    src, total = student_sources()
+    env = dict(os.environ)
+    bindir = pathlib.Path(sys.executable).parent
+    env["PATH"] = f"{bindir}{os.pathsep}{env.get('PATH', '')}"
+    cmd = [str(bindir / "jupyter-book"), "build", str(src), "--builder", "html", "-W", "--keep-going",
+           "--path-output", str(ROOT / "_build" / "student")]
+    code = subprocess.call(cmd, env=env)
+    if code:
+        sys.exit(f"student edition build failed (exit {code})")
+    # the generated 3D views of the student build live beside its sources
+    views = src / "_build" / ".views" / "views"
+    print(f"removed {total} solution blocks")
+    print(f"The student edition is at: file://{ROOT / '_build' / 'student' / '_build' / 'html' / 'index.html'}")
+    return views
+
+
+def notebooks():
+    import jupytext
+
+    src, _ = student_sources()
+    for edition, folder in (("instructor", ROOT / "book"), ("student", src / "book")):
+        out = ROOT / "_build" / "notebooks" / edition
+        out.mkdir(parents=True, exist_ok=True)
+        for page in sorted(folder.glob("*.md")):
+            nb = jupytext.read(page)
+            jupytext.write(nb, out / (page.stem + ".ipynb"))
+        print(f"{edition} notebooks: {out}")
+
+
+if __name__ == "__main__":
+    what = sys.argv[1] if len(sys.argv) > 1 else "book"
+    {"book": build, "notebooks": notebooks}[what]()

@@ -1,0 +1,67 @@
+"""The student edition removes every solution, text and code, and nothing else."""
+
+import importlib.util
+import pathlib
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+spec = importlib.util.spec_from_file_location("student_edition", ROOT / "scripts" / "student_edition.py")
+student_edition = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(student_edition)
+
+PAGE = """# Exercises
+
+```{exercise}
+:label: ex-one
+Compute it.
+```
+
+```{solution-start} ex-one
+:class: dropdown
+```
+
+The answer is SECRET-TEXT.
+
+```{code-cell} ipython3
+secret_code = 42
+```
+
+```{solution-end}
+```
+
+```{exercise}
+:label: ex-two
+Again.
+```
+
+````{solution} ex-two
+:class: dropdown
+Also SECRET-TWO, with a fence inside:
+```python
+x = 1
+```
+````
+
+Closing text stays.
+"""
+
+
+def test_strip_removes_gated_and_plain_solutions():
+    text, n = student_edition.strip_solutions(PAGE)
+    assert n == 2
+    for secret in ("SECRET-TEXT", "secret_code", "SECRET-TWO", "solution-start", "solution-end", "{solution}"):
+        assert secret not in text
+    for kept in ("Compute it.", "Again.", "Closing text stays.", ":label: ex-one"):
+        assert kept in text
+
+
+def test_unterminated_gated_solution_is_an_error():
+    with pytest.raises(ValueError, match="solution-end"):
+        student_edition.strip_solutions("```{solution-start} ex\n```\ntext\n")
+
+
+def test_book_sources_strip_cleanly():
+    for page in (ROOT / "book").glob("*.md"):
+        text, _ = student_edition.strip_solutions(page.read_text())
+        assert "solution-start" not in text and "{solution}" not in text, page.name
