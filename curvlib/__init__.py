@@ -56,6 +56,9 @@ from .normal_cycle_curvature import normal_cycle_curvature
 from .corrected_curvature import corrected_curvature
 from .curvature import METHODS, Curvature, curvature
 
+# mean curvature flow (§5.5.1)
+from .mean_curvature_flow import FLOW_NORMALIZATIONS, FLOW_SCHEMES, MeanCurvatureFlow, mean_curvature_flow
+
 __version__ = "0.1.0"
 
 __all__ = [
@@ -71,6 +74,7 @@ __all__ = [
     "PrincipalCurvatures", "principal_curvatures_from_hk", "MESH_FORMATS", "read_mesh", "write_mesh", "as_mesh",
     "FaceSecondFundamentalForms", "face_second_fundamental_forms", "taubin_curvature", "rusinkiewicz_curvature",
     "quadric_curvature", "normal_cycle_curvature", "corrected_curvature", "METHODS", "Curvature", "curvature",
+    "FLOW_SCHEMES", "FLOW_NORMALIZATIONS", "MeanCurvatureFlow", "mean_curvature_flow",
 ]
 
 

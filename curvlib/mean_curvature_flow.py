@@ -1,0 +1,351 @@
+"""Mean curvature flow of a triangle mesh: explicit, implicit (Desbrun) and conformalised (Kazhdan)."""
+
+import sys
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+from .check_mesh import MeshError, _some, check_mesh
+from .cotan_laplacian import cotan_laplacian
+from .mass_matrix import mass_matrix
+
+__all__ = ["MeanCurvatureFlow", "mean_curvature_flow", "FLOW_SCHEMES", "FLOW_NORMALIZATIONS"]
+
+#: The time-stepping schemes of :func:`mean_curvature_flow`.
+FLOW_SCHEMES = ("explicit", "implicit", "conformal")
+#: The normalisations applied after each step (``None``: none).
+FLOW_NORMALIZATIONS = (None, "area", "volume")
+
+#: A face whose area, relative to its initial area, falls below this fraction of
+#: the whole mesh's area ratio ``A(t) / A(0)`` has collapsed (the step raises).
+COLLAPSE = 1e-6
+
+
+def _areas_normals(X, F):
+    c = np.cross(X[F[:, 1]] - X[F[:, 0]], X[F[:, 2]] - X[F[:, 0]])
+    return 0.5 * np.linalg.norm(c, axis=1), c
+
+
+def _volume(X, F):
+    """Signed enclosed volume (divergence theorem; positive for outward faces)."""
+    return float(np.einsum("ij,ij->i", X[F[:, 0]], np.cross(X[F[:, 1]], X[F[:, 2]])).sum() / 6.0)
+
+
+class MeanCurvatureFlow:
+    """A reusable mean curvature flow solver for one mesh connectivity.
+
+    Mean curvature flow is gradient descent on area: with the cotangent
+    Laplacian ``L`` (:func:`cotan_laplacian`, ``-L X`` is the area gradient)
+    and the lumped mixed mass matrix ``M`` (:func:`mass_matrix`), the
+    velocity ``M^-1 L X`` is the pointwise ``-2 H n`` (curvlib convention:
+    outward normals, a sphere has ``H = 1/R``), so a sphere of radius ``R0``
+    shrinks as ``R(t) = sqrt(R0^2 - 4 t)`` and vanishes at ``t = R0^2 / 4``.
+    The schemes, for one step of length `dt` from positions ``X``:
+
+    ``"explicit"``
+        forward Euler, ``X' = X + dt M^-1 L X`` with L, M of the current
+        mesh. Stable only for ``dt`` of the order of the squared edge length
+        (larger steps amplify noise until the mesh degenerates).
+    ``"implicit"``
+        backward Euler in the symmetric form of Desbrun et al. [1]_,
+        ``(M - dt L) X' = M X``, with L and M recomputed from the current
+        mesh at every step (one sparse LU factorisation per step). Stable
+        for any ``dt``, but near a neck pinch the triangles degenerate.
+    ``"conformal"``
+        conformalised mean curvature flow of Kazhdan, Solomon and
+        Ben-Chen [2]_: ``(M - dt L0) X' = M X`` with ``L0`` the Laplacian of
+        the *initial* mesh kept for the whole flow and only the mass matrix
+        ``M`` of the current mesh updated. Their normalisation (recentre and
+        rescale to the initial area after every step) is ``normalize="area"``
+        and should be used for it; with ``normalize=None`` the unnormalised
+        flow is run (on a sphere it is the implicit flow, since the cotangents
+        of a scaled mesh do not change).
+
+    What is reused: the connectivity, the face and edge lists and, for
+    ``"conformal"``, the assembled ``L0`` (a step rewrites only the diagonal
+    of ``M - dt L0`` and refactorises it). With ``fixed=True`` (``"implicit"``
+    or ``"conformal"``) the operator is frozen at the initial mesh, ``(M0 -
+    dt L0) X' = M0 X`` (Desbrun et al.'s linear smoothing), and factorised
+    once, so a step is two triangular solves; for ``"explicit"``,
+    ``fixed=True`` keeps ``M0^-1 L0``.
+
+    After every step the positions are checked: a non-finite coordinate, a
+    face whose area has collapsed (its area ratio ``a_f(t) / a_f(0)`` below
+    ``1e-6`` times the mesh's ratio ``A(t) / A(0)``, so a uniformly shrinking
+    sphere is fine), a face whose normal turned by more than 90 degrees in one
+    step (it passed through zero area) or a failed solve raise a
+    :class:`MeshError` naming the step and the faces, instead of returning
+    NaNs. The error carries ``step`` (the failing step, counted from 1),
+    ``faces`` (indices) and ``X`` (the last good positions).
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+        Initial vertex positions (their Laplacian is ``L0``).
+    F : (m, 3) int array
+        Triangles, consistently oriented. Every vertex must belong to a
+        face of positive area (``M`` must be invertible).
+    scheme : {"explicit", "implicit", "conformal"}, optional
+        See above; default ``"implicit"``.
+    dt : float
+        Time step (units: length squared), > 0.
+    normalize : {None, "area", "volume"}, optional
+        After each step, recentre at the area-weighted centroid and rescale
+        to the initial total area (``"area"``) or enclosed volume
+        (``"volume"``, closed meshes only). Default None: no normalisation,
+        for every scheme (pass ``"area"`` for Kazhdan et al.'s cMCF).
+    fixed : bool, optional
+        Freeze the operator at the initial mesh and factorise it once.
+
+    Raises
+    ------
+    MeshError
+        For a bad mesh, scheme, dt or normalisation, a vertex without area,
+        or ``"volume"`` on a mesh with boundary or zero volume.
+
+    See Also
+    --------
+    mean_curvature_flow : the one-off function.
+    cotan_laplacian, mass_matrix, mean_curvature_normal
+
+    References
+    ----------
+    .. [1] M. Desbrun, M. Meyer, P. Schröder and A. H. Barr, "Implicit fairing
+       of irregular meshes using diffusion and curvature flow", SIGGRAPH 1999.
+    .. [2] M. Kazhdan, J. Solomon and M. Ben-Chen, "Can mean-curvature flow be
+       modified to be non-singular?", Computer Graphics Forum 31(5), 2012.
+
+    Examples
+    --------
+    >>> import numpy as np, curvlib
+    >>> s = curvlib.shapes.icosphere(3)
+    >>> flow = curvlib.MeanCurvatureFlow(s.V, s.F, scheme="implicit", dt=1e-3)
+    >>> X = flow.run(s.V, 100)                       # t = 0.1: R = sqrt(1 - 0.4)
+    >>> R = np.linalg.norm(X, axis=1).mean()
+    >>> bool(abs(R - np.sqrt(0.6)) < 2e-3)
+    True
+    """
+
+    def __init__(self, V, F, *, scheme="implicit", dt, normalize=None, fixed=False):
+        V, F = check_mesh(V, F)
+        if scheme not in FLOW_SCHEMES:
+            raise MeshError(f"unknown scheme {scheme!r}; choose one of {', '.join(FLOW_SCHEMES)}")
+        if normalize not in FLOW_NORMALIZATIONS:
+            raise MeshError(f"unknown normalize {normalize!r}; choose None, 'area' or 'volume'")
+        try:
+            dt = float(dt)
+        except (TypeError, ValueError):
+            raise MeshError(f"dt must be a positive number; got {dt!r}") from None
+        if not (np.isfinite(dt) and dt > 0):
+            raise MeshError(f"dt must be a positive finite number; got {dt!r}")
+        self.F, self.n, self.scheme, self.dt = F, len(V), scheme, dt
+        self.normalize, self.fixed = normalize, bool(fixed)
+        self._a0, _ = _areas_normals(V, F)
+        self._A0 = float(self._a0.sum())
+        if not self._A0 > 0:
+            raise MeshError("the mesh has zero total area")
+        m = mass_matrix(V, F, "mixed").diagonal()
+        if (m <= 0).any():
+            raise MeshError(f"vertices {_some(np.flatnonzero(m <= 0))} have no area (unreferenced, or only in "
+                            "degenerate faces): the mass matrix is singular")
+        if normalize == "volume":
+            if _has_boundary(F):
+                raise MeshError("normalize='volume' needs a closed mesh; this one has boundary edges")
+            self._vol0 = _volume(V, F)
+            if abs(self._vol0) <= 1e-12 * self._A0 ** 1.5:
+                raise MeshError("normalize='volume': the mesh encloses zero volume")
+        self._L0 = cotan_laplacian(V, F) if (scheme == "conformal" or fixed) else None
+        self._m0 = m
+        self._lu = None
+        if fixed and scheme != "explicit":
+            self._lu = self._factor(sp.diags(m) - dt * self._L0, 0)
+
+    def _factor(self, A, step):
+        try:
+            return spla.splu(sp.csc_matrix(A))
+        except RuntimeError as err:
+            raise MeshError(f"mean curvature flow step {step}: the linear solve failed ({err})") from None
+
+    def _velocity_system(self, X, step):
+        """(m, L) of the current step (m the diagonal of M)."""
+        if self.fixed:
+            return self._m0, self._L0
+        m = mass_matrix(X, self.F, "mixed").diagonal()
+        L = self._L0 if self.scheme == "conformal" else cotan_laplacian(X, self.F)
+        return m, L
+
+    def step(self, X, *, _k=1):
+        """One step of length ``dt`` from positions X; returns the new (n, 3) positions."""
+        X = np.asarray(X, dtype=np.float64)
+        if X.shape != (self.n, 3):
+            raise MeshError(f"X must have shape ({self.n}, 3); got {X.shape}")
+        try:
+            Y = self._raw_step(X, _k)
+        except MeshError:
+            raise
+        except (RuntimeError, ValueError, FloatingPointError) as err:
+            raise self._error(_k, f"the linear solve failed ({err})", [], X) from None
+        Y = self._normalise(Y, _k, X)
+        self._check(X, Y, _k)
+        return Y
+
+    def _raw_step(self, X, k):
+        if self._lu is not None:
+            return self._lu.solve(self._m0[:, None] * X)
+        with np.errstate(all="ignore"):
+            m, L = self._velocity_system(X, k)
+            if self.scheme == "explicit":
+                return X + self.dt * (L @ X) / m[:, None]
+            lu = self._factor(sp.diags(m) - self.dt * L, k)
+            return lu.solve(m[:, None] * X)
+
+    def _normalise(self, Y, k, X):
+        if self.normalize is None or not np.isfinite(Y).all():
+            return Y
+        a, _ = _areas_normals(Y, self.F)
+        A = float(a.sum())
+        if not A > 0:
+            raise self._error(k, "the total area collapsed to 0", np.arange(len(self.F)), X)
+        m = mass_matrix(Y, self.F, "mixed").diagonal()
+        c = (m[:, None] * Y).sum(axis=0) / m.sum()
+        if self.normalize == "area":
+            s = np.sqrt(self._A0 / A)
+        else:
+            vol = _volume(Y - c, self.F)
+            if not vol * self._vol0 > 0:
+                raise self._error(k, "the enclosed volume collapsed or changed sign", np.arange(len(self.F)), X)
+            s = np.cbrt(self._vol0 / vol)
+        return (Y - c) * s
+
+    def _error(self, k, why, faces, X):
+        faces = np.asarray(faces, dtype=np.int64)
+        where = f" at faces {_some(faces)}" if len(faces) else ""
+        err = MeshError(f"mean curvature flow ({self.scheme}, dt={self.dt:g}) degenerated at step {k}: {why}{where}")
+        err.step, err.faces, err.X = k, faces, X
+        return err
+
+    def _check(self, X, Y, k):
+        bad = ~np.isfinite(Y).all(axis=1)
+        if bad.any():
+            faces = np.flatnonzero(bad[self.F].any(axis=1))
+            raise self._error(k, f"non-finite coordinates at vertices {_some(np.flatnonzero(bad))}", faces, X)
+        a, c = _areas_normals(Y, self.F)
+        ratio = a / np.where(self._a0 > 0, self._a0, 1.0)
+        collapsed = (self._a0 > 0) & (ratio < COLLAPSE * a.sum() / self._A0)
+        if collapsed.any():
+            raise self._error(k, f"{int(collapsed.sum())} face areas collapsed to ~0", np.flatnonzero(collapsed), X)
+        _, c_prev = _areas_normals(X, self.F)
+        flipped = np.einsum("ij,ij->i", c, c_prev) < 0
+        if flipped.any():
+            raise self._error(k, f"{int(flipped.sum())} faces flipped over", np.flatnonzero(flipped), X)
+
+    def run(self, X, steps, *, return_steps=False, progress=None):
+        """Take `steps` steps from X; see :func:`mean_curvature_flow` for the options."""
+        steps = _check_steps(steps)
+        report = _progress(progress, steps)
+        X = np.asarray(X, dtype=np.float64)
+        if X.shape != (self.n, 3):
+            raise MeshError(f"X must have shape ({self.n}, 3); got {X.shape}")
+        history = [X] if return_steps else None
+        for k in range(1, steps + 1):
+            X = self.step(X, _k=k)
+            if history is not None:
+                history.append(X)
+            if report is not None:
+                report(k, X)
+        if report is not None and progress is True:
+            sys.stderr.write("\n")
+        return np.stack(history) if return_steps else X
+
+
+def _has_boundary(F):
+    e = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
+    _, counts = np.unique(e, axis=0, return_counts=True)
+    return bool((counts == 1).any())
+
+
+def _check_steps(steps):
+    if isinstance(steps, (bool, np.bool_)) or not isinstance(steps, (int, np.integer)) or steps < 0:
+        raise MeshError(f"steps must be a non-negative integer; got {steps!r}")
+    return int(steps)
+
+
+def _progress(progress, steps):
+    """A per-step callback ``(k, X)``, or None."""
+    if progress is None or progress is False:
+        return None
+    if callable(progress):
+        return lambda k, X: progress(k, steps, X)
+    if progress is True:
+        every = max(1, steps // 100)
+
+        def line(k, X):
+            if k % every == 0 or k == steps:
+                sys.stderr.write(f"\rmean curvature flow: step {k}/{steps} ({100 * k // steps}%)")
+                sys.stderr.flush()
+        return line
+    raise MeshError(f"progress must be None, True/False or a callable (step, steps, X); got {progress!r}")
+
+
+def mean_curvature_flow(V, F, *, dt, steps, scheme="implicit", normalize=None, return_steps=False,
+                        progress=None, fixed=False):
+    """Run mean curvature flow (gradient descent on area) on a triangle mesh.
+
+    The velocity is ``M^-1 L X = -2 H n`` pointwise (curvlib convention:
+    outward normals, ``H = 1/R`` on a sphere; ``L`` the cotangent Laplacian,
+    ``M`` the mixed lumped mass matrix), so the total area decreases and a
+    sphere of radius ``R0`` shrinks as ``R(t) = sqrt(R0^2 - 4 t)``. See
+    :class:`MeanCurvatureFlow` for the three schemes (``"explicit"``,
+    ``"implicit"`` of Desbrun et al., ``"conformal"`` of Kazhdan et al.),
+    the normalisations, what ``fixed`` reuses and the degeneracy checks.
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+        Vertex positions.
+    F : (m, 3) int array
+        Triangles.
+    dt : float
+        Time step (length squared), > 0.
+    steps : int
+        Number of steps (>= 0); the final time is ``steps * dt``.
+    scheme : {"explicit", "implicit", "conformal"}, optional
+        Default ``"implicit"``.
+    normalize : {None, "area", "volume"}, optional
+        Default None (no normalisation, every scheme). Kazhdan et al.'s
+        conformalised flow uses ``"area"``.
+    return_steps : bool, optional
+        Also keep every intermediate step.
+    progress : None, bool or callable, optional
+        ``True`` writes a progress line to stderr (about 100 updates);
+        a callable is called as ``progress(k, steps, X)`` after step k.
+    fixed : bool, optional
+        Freeze L and M at the initial mesh (one factorisation).
+
+    Returns
+    -------
+    X : (n, 3) float array, or (steps + 1, n, 3) if `return_steps`
+        Final positions, or all of them starting with V.
+
+    Raises
+    ------
+    MeshError
+        For bad input, and when a step degenerates the mesh (non-finite
+        coordinates, collapsed or flipped faces, a failed solve): the message
+        names the step and the faces; the error's ``X`` is the last good
+        state.
+
+    Examples
+    --------
+    >>> import numpy as np, curvlib
+    >>> s = curvlib.shapes.icosphere(3)
+    >>> Xs = curvlib.mean_curvature_flow(s.V, s.F, dt=0.01, steps=10, return_steps=True)
+    >>> Xs.shape
+    (11, 642, 3)
+    >>> A = [curvlib.face_areas(X, s.F).sum() for X in Xs]
+    >>> bool(np.all(np.diff(A) < 0))                 # area decreases at every step
+    True
+    """
+    flow = MeanCurvatureFlow(V, F, scheme=scheme, dt=dt, normalize=normalize, fixed=fixed)
+    return flow.run(check_mesh(V, F)[0], steps, return_steps=return_steps, progress=progress)
