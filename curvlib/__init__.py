@@ -59,6 +59,9 @@ from .curvature import METHODS, Curvature, curvature
 # mean curvature flow (§5.5.1)
 from .mean_curvature_flow import FLOW_NORMALIZATIONS, FLOW_SCHEMES, MeanCurvatureFlow, mean_curvature_flow
 
+# geodesic distance (§5.8 comparison formulas)
+from .heat_geodesic_distance import heat_geodesic_distance
+
 __version__ = "0.1.0"
 
 __all__ = [
@@ -75,6 +78,7 @@ __all__ = [
     "FaceSecondFundamentalForms", "face_second_fundamental_forms", "taubin_curvature", "rusinkiewicz_curvature",
     "quadric_curvature", "normal_cycle_curvature", "corrected_curvature", "METHODS", "Curvature", "curvature",
     "FLOW_SCHEMES", "FLOW_NORMALIZATIONS", "MeanCurvatureFlow", "mean_curvature_flow",
+    "heat_geodesic_distance",
 ]
 
 
