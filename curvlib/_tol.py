@@ -7,3 +7,10 @@ is treated exactly like the unscaled one.
 #: A face whose doubled area ``|a x b|`` is at most ``DEGENERATE * max(|a|^2, |b|^2)``
 #: is treated as degenerate (zero area) by the area and cotangent formulas.
 DEGENERATE = 1e-14
+
+#: Meshes must fit in ``[-COORDINATE_LIMIT, COORDINATE_LIMIT]^3`` and, unless all
+#: vertices coincide, span more than ``1 / COORDINATE_LIMIT``: products of up to
+#: four lengths (areas squared, cotangent numerators) then stay inside float64
+#: (no overflow to inf, no underflow to 0). Measured: an icosphere scaled by
+#: 1e60 or 1e-60 already breaks some estimators; 1e50 and 1e-50 do not.
+COORDINATE_LIMIT = 1e50

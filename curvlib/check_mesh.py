@@ -2,6 +2,8 @@
 
 import numpy as np
 
+from . import _tol
+
 __all__ = ["MeshError", "check_mesh"]
 
 
@@ -60,7 +62,9 @@ def check_mesh(V, F):
     ------
     MeshError
         If `V` or `F` has the wrong shape or dtype, is empty, if `V` holds NaN
-        or infinite coordinates, if `F` holds an index that is negative or
+        or infinite coordinates or coordinates beyond ``1e50`` in absolute
+        value, or spans less than ``1e-50`` without collapsing to a point
+        (float64 products of lengths would overflow or underflow), if `F` holds an index that is negative or
         not smaller than ``len(V)``, or if a face repeats a vertex.
 
     Notes
@@ -98,6 +102,46 @@ def _check_vertices(V):
     if bad.any():
         idx = np.flatnonzero(bad)
         raise MeshError(f"V has non-finite (NaN or inf) coordinates at {_count(len(idx), 'vertex', 'vertices')}: {_some(idx)}")
+    big, span = float(np.abs(arr).max()), float((arr.max(axis=0) - arr.min(axis=0)).max())
+    if big > _tol.COORDINATE_LIMIT or 0 < span < 1 / _tol.COORDINATE_LIMIT:
+        what = f"coordinates up to {big:.3g}" if big > _tol.COORDINATE_LIMIT else f"a mesh spanning only {span:.3g}"
+        raise MeshError(f"V has {what}: outside the range curvlib can compute with in float64 (a mesh must fit in "
+                        f"+-{_tol.COORDINATE_LIMIT:.0e} and span more than {1 / _tol.COORDINATE_LIMIT:.0e}); rescale it "
+                        f"(V * s scales K by 1/s^2 and H by 1/s)")
+    return arr
+
+
+#: Largest vertex index a face list may hold when no V says how many vertices there are.
+_MAX_INDEX = 2**31 - 1
+
+
+def _check_face_array(F, n=None):
+    """Validate `F` alone (functions of the connectivity only) and return it as int64.
+
+    As in :func:`check_mesh`: ragged lists, non-integer dtypes, shapes other
+    than (m, 3) and negative indices raise :class:`MeshError`. With `n`
+    (the number of vertices) indices must be below it; without, below
+    ``2**31`` (a larger index cannot belong to a mesh that fits in memory).
+    An empty F is allowed when `n` is None.
+    """
+    if n is not None:
+        return _check_faces(F, n)
+    try:
+        arr = np.asarray(F)
+    except ValueError as err:
+        raise MeshError(f"F must be an (m, 3) array of vertex indices; it is ragged, e.g. mixed triangles and quads ({err})") from None
+    if arr.size == 0 and arr.ndim <= 2:
+        return np.zeros((0, 3), dtype=np.int64)
+    if arr.ndim != 2 or arr.shape[1] != 3 or arr.dtype == bool or not np.issubdtype(arr.dtype, np.integer):
+        raise MeshError(f"F must be an (m, 3) integer array; got shape {arr.shape} and dtype {arr.dtype}")
+    arr = np.ascontiguousarray(arr, dtype=np.int64)
+    if arr.min() < 0:
+        f = int(np.flatnonzero((arr < 0).any(axis=1))[0])
+        raise MeshError(f"F has negative vertex indices, e.g. face {f}: {arr[f].tolist()}")
+    if arr.max() > _MAX_INDEX:
+        f = int(np.flatnonzero((arr > _MAX_INDEX).any(axis=1))[0])
+        raise MeshError(f"F references vertex {int(arr[f].max())} (face {f}: {arr[f].tolist()}), "
+                        f"beyond the largest supported index 2**31 - 1")
     return arr
 
 

@@ -81,8 +81,12 @@ def curvature(V, F, method="rusinkiewicz", **options):
     NaN appears only where documented: the directions of "cotan" and
     "dihedral" (these methods give none: all NaN), and for the tensor methods
     every output at vertices without an estimate (unreferenced vertices,
-    vertices all of whose faces are degenerate; "quadric" also where the
-    fit is singular). "cotan" and "dihedral" give 0 at unreferenced
+    vertices all of whose faces are degenerate, vertices whose vertex
+    normal is undefined because the normals of their faces cancel, e.g. two
+    faces back to back or a pinch between oppositely oriented parts;
+    "rusinkiewicz" also where all faces are slivers too thin for its
+    per-face fit; "quadric" also where the fit is singular, e.g. in
+    components of fewer than 8 vertices). "cotan" and "dihedral" give 0 at unreferenced
     vertices and raise where a vertex's dual cell has zero area (all its
     faces degenerate) or where the faces are inconsistently oriented.
 

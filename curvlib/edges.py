@@ -4,7 +4,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .check_mesh import MeshError
+from .check_mesh import _check_face_array
 
 __all__ = ["edges", "EdgeTopology"]
 
@@ -42,10 +42,7 @@ def edges(F):
     >>> topo.count.tolist()   # the diagonal 0-2 is shared
     [1, 2, 1, 1, 1]
     """
-    F = np.asarray(F)
-    if F.ndim != 2 or F.shape[1] != 3 or not np.issubdtype(F.dtype, np.integer):
-        raise MeshError(f"F must be an (m, 3) integer array; got shape {F.shape} and dtype {F.dtype}")
-    F = F.astype(np.int64, copy=False)
+    F = _check_face_array(F)
     # edge opposite corner i joins corners i+1 and i+2
     half = np.stack([np.roll(F, -1, axis=1), np.roll(F, -2, axis=1)], axis=2).reshape(-1, 2)
     lo, hi = half.min(axis=1), half.max(axis=1)

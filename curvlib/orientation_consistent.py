@@ -4,6 +4,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .check_mesh import _check_face_array
 from .edges import edges
 
 __all__ = ["orientation_consistent", "misoriented_edges", "MisorientedEdges"]
@@ -74,7 +75,7 @@ def misoriented_edges(F):
     >>> bad.E.tolist(), bad.faces.tolist()
     ([[0, 1], [0, 3]], [[0, 2], [1, 2]])
     """
-    F = np.asarray(F)
+    F = _check_face_array(F)
     topo = edges(F)
     edge, f1, _, f2, _, same = _edge_face_pairs(F, topo)
     e = edge[same]

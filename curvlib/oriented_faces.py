@@ -4,7 +4,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse import csgraph
 
-from .check_mesh import MeshError, check_mesh
+from .check_mesh import MeshError, _check_face_array, check_mesh
 from .edges import edges
 from .orientation_consistent import _edge_face_pairs
 
@@ -60,10 +60,7 @@ def oriented_faces(F, V=None):
     if V is not None:
         V, F = check_mesh(V, F)
     else:
-        F = np.asarray(F)
-        if F.ndim != 2 or F.shape[1] != 3 or not np.issubdtype(F.dtype, np.integer):
-            raise MeshError(f"F must be an (m, 3) integer array; got shape {F.shape} and dtype {F.dtype}")
-        F = F.astype(np.int64)
+        F = _check_face_array(F)
     m = len(F)
     topo = edges(F)
     _, f1, _, f2, _, same = _edge_face_pairs(F, topo)

@@ -60,9 +60,10 @@ def rusinkiewicz_curvature(V, F, *, normals=None, area="mixed", _typeset=False):
     ``K = kmin kmax``, ``H = (kmin + kmax) / 2``.
 
     Boundary vertices get the average over the faces they have
-    (one-sided, not NaN). Degenerate (zero-area) faces are skipped.
-    Unreferenced vertices and vertices all of whose faces are degenerate get
-    NaN.
+    (one-sided, not NaN). Degenerate (zero-area) faces, and slivers too thin
+    for a well-conditioned per-face fit, are skipped. Unreferenced vertices,
+    vertices all of whose faces are skipped, and vertices whose normal is
+    undefined (the face normals around them cancel) get NaN.
 
     Parameters
     ----------
