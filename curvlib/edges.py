@@ -3,6 +3,7 @@
 from typing import NamedTuple
 
 import numpy as np
+import scipy.sparse as sp
 
 from .check_mesh import _check_face_array
 
@@ -43,10 +44,27 @@ def edges(F):
     [1, 2, 1, 1, 1]
     """
     F = _check_face_array(F)
-    # edge opposite corner i joins corners i+1 and i+2
-    half = np.stack([np.roll(F, -1, axis=1), np.roll(F, -2, axis=1)], axis=2).reshape(-1, 2)
-    lo, hi = half.min(axis=1), half.max(axis=1)
     n = int(F.max()) + 1 if F.size else 1
-    keys, inverse, count = np.unique(lo * n + hi, return_inverse=True, return_counts=True)
-    E = np.stack([keys // n, keys % n], axis=1)
-    return EdgeTopology(E, inverse.reshape(F.shape).astype(np.int64), count.astype(np.int64))
+    if F.size == 0:
+        return EdgeTopology(np.zeros((0, 2), np.int64), np.zeros(F.shape, np.int64), np.zeros(0, np.int64))
+    # edge opposite corner i joins corners i+1 and i+2
+    tail, head = F[:, [1, 2, 0]].ravel(), F[:, [2, 0, 1]].ravel()
+    lo, hi = np.minimum(tail, head), np.maximum(tail, head)
+    # unique (lo, hi) pairs through a CSR matrix (a counting sort by row, then tiny
+    # per-row sorts; several times faster than np.unique on int64 keys), same order
+    A = sp.csr_matrix((np.ones(len(lo), dtype=np.int64), (lo, hi)), shape=(n, n))
+    A.sum_duplicates()
+    count = A.data.astype(np.int64)
+    E = np.empty((len(count), 2), dtype=np.int64)
+    E[:, 0] = np.repeat(np.arange(n), np.diff(A.indptr))
+    E[:, 1] = A.indices
+    A.data = np.arange(len(count), dtype=np.int64)
+    face_edge = np.asarray(A[lo, hi], dtype=np.int64).reshape(F.shape)
+    return EdgeTopology(E, face_edge, count)
+
+
+def _stable_order(keys, k):
+    """``np.argsort(keys, kind="stable")`` for integer keys in ``0..k-1``, by a counting sort (scipy)."""
+    m = len(keys)
+    G = sp.csr_matrix((np.ones(m, dtype=np.int8), (keys, np.arange(m))), shape=(k, m))
+    return G.indices.astype(np.int64)

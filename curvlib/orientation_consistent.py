@@ -5,7 +5,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .check_mesh import _check_face_array
-from .edges import edges
+from .edges import _stable_order, edges
 
 __all__ = ["orientation_consistent", "misoriented_edges", "MisorientedEdges"]
 
@@ -32,7 +32,7 @@ def _edge_face_pairs(F, topo=None):
     F = np.asarray(F, dtype=np.int64)
     topo = edges(F) if topo is None else topo
     fe = topo.face_edge.ravel()
-    order = np.argsort(fe, kind="stable")  # half-edges grouped by edge, faces ascending
+    order = _stable_order(fe, len(topo.E))  # half-edges grouped by edge, faces ascending
     start = np.cumsum(topo.count) - topo.count
     edge = np.flatnonzero(topo.count == 2)
     h1, h2 = order[start[edge]], order[start[edge] + 1]
@@ -40,6 +40,17 @@ def _edge_face_pairs(F, topo=None):
     tail1 = F[f1, (i1 + 1) % 3]
     tail2 = F[f2, (i2 + 1) % 3]
     return edge, f1, i1, f2, i2, tail1 == tail2
+
+
+def _any_misoriented(F, topo):
+    """Fast yes/no of :func:`misoriented_edges` (F int64, its :func:`edges`): no sort.
+
+    A half-edge running from the smaller to the larger vertex counts +1, the
+    other way -1; an edge of two faces is misoriented iff its sum is +-2.
+    """
+    tail, head = F[:, [1, 2, 0]].ravel(), F[:, [2, 0, 1]].ravel()
+    s = np.bincount(topo.face_edge.ravel(), weights=np.where(tail < head, 1.0, -1.0), minlength=len(topo.E))
+    return bool(((topo.count == 2) & (np.abs(s) == 2)).any())
 
 
 def misoriented_edges(F):
