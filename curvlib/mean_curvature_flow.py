@@ -158,6 +158,7 @@ class MeanCurvatureFlow:
         self._L0 = cotan_laplacian(V, F) if (scheme == "conformal" or fixed) else None
         self._m0 = m
         self._lu = None
+        self.steps_taken = 0
         if fixed and scheme != "explicit":
             self._lu = self._factor(sp.diags(m) - dt * self._L0, 0)
 
@@ -175,8 +176,13 @@ class MeanCurvatureFlow:
         L = self._L0 if self.scheme == "conformal" else cotan_laplacian(X, self.F)
         return m, L
 
-    def step(self, X, *, _k=1):
-        """One step of length ``dt`` from positions X; returns the new (n, 3) positions."""
+    def step(self, X):
+        """One step of length ``dt`` from positions X; returns the new (n, 3) positions.
+
+        Steps are counted in ``steps_taken`` (reset by :meth:`run`); a
+        :class:`MeshError` names the step that failed.
+        """
+        _k = self.steps_taken + 1
         X = np.asarray(X, dtype=np.float64)
         if X.shape != (self.n, 3):
             raise MeshError(f"X must have shape ({self.n}, 3); got {X.shape}")
@@ -188,6 +194,7 @@ class MeanCurvatureFlow:
             raise self._error(_k, f"the linear solve failed ({err})", [], X) from None
         Y = self._normalise(Y, _k, X)
         self._check(X, Y, _k)
+        self.steps_taken = _k
         return Y
 
     def _raw_step(self, X, k):
@@ -248,8 +255,9 @@ class MeanCurvatureFlow:
         if X.shape != (self.n, 3):
             raise MeshError(f"X must have shape ({self.n}, 3); got {X.shape}")
         history = [X] if return_steps else None
+        self.steps_taken = 0
         for k in range(1, steps + 1):
-            X = self.step(X, _k=k)
+            X = self.step(X)
             if history is not None:
                 history.append(X)
             if report is not None:

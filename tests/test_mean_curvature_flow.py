@@ -86,6 +86,16 @@ def test_degenerate_step_raises(rng):
     np.testing.assert_array_equal(info.value.X, V)        # the last good state
 
 
+def test_error_names_the_step_of_the_solver(rng):
+    V, F = bumpy_sphere(rng)
+    flow = curvlib.MeanCurvatureFlow(V, F, dt=1e-4, scheme="explicit")
+    X = flow.step(flow.step(V))
+    flow.dt = 1.0                                           # then a step far too large
+    with pytest.raises(curvlib.MeshError, match="degenerated at step 3") as info:
+        flow.step(X)
+    assert info.value.step == 3 and flow.steps_taken == 2
+
+
 def test_collapse_past_extinction_raises():
     s = curvlib.shapes.icosphere(2)
     # the unit sphere vanishes at t = 1/4; the explicit flow overshoots through the centre
@@ -101,6 +111,7 @@ def test_solver_reuse_equals_function(rng):
         X = V
         for _ in range(5):
             X = flow.step(X)
+        assert flow.steps_taken == 5
         np.testing.assert_allclose(flow.run(V, 5), X, rtol=0, atol=0)
         np.testing.assert_allclose(curvlib.mean_curvature_flow(V, F, dt=2e-3, steps=5, **kw), X, atol=1e-14)
 
