@@ -4,7 +4,8 @@ import numpy as np
 
 from .boundary_vertices import boundary_vertices
 from .check_mesh import MeshError, check_mesh
-from .internal_angles import internal_angles, internal_angles_intrinsic
+from ._corners import corners
+from .internal_angles import _internal_angles, internal_angles_intrinsic
 
 __all__ = ["angle_defect", "angle_defect_intrinsic"]
 
@@ -70,7 +71,7 @@ def angle_defect(V, F):
     1.0
     """
     V, F = check_mesh(V, F)
-    return _defect(internal_angles(V, F), F, len(V))
+    return _defect(_internal_angles(corners(V, F)).T, F, len(V))
 
 
 def angle_defect_intrinsic(l_sq, F, n=None):

@@ -3,9 +3,9 @@
 import numpy as np
 import scipy.sparse as sp
 
+from ._corners import corner_sum, corners
 from ._degenerate import degenerate_faces
 from .check_mesh import MeshError, _some, check_mesh
-from .edge_lengths import edge_lengths
 from .edges import edges
 from .internal_angles import _heron_area
 
@@ -76,13 +76,17 @@ def cotan_laplacian(V, F):
     (True, True)
     """
     V, F = check_mesh(V, F)
-    P = V[F]
-    a = np.roll(P, -1, axis=1) - P  # corner i -> i+1
-    b = np.roll(P, -2, axis=1) - P  # corner i -> i+2
-    cross = np.linalg.norm(np.cross(a[:, 0], b[:, 0]), axis=1)  # 2 * area
-    skip = degenerate_faces(cross, edge_lengths(V, F, squared=True))
-    cot = np.einsum("fij,fij->fi", a, b) / np.where(skip, 1.0, cross)[:, None]
-    return _assemble(cot, skip, F, len(V))
+    cot, skip = _corner_cotangents(corners(V, F))
+    return _assemble(cot.T, skip, F, len(V))
+
+
+def _corner_cotangents(c):
+    """(3, m) cotangent of every corner angle (corner-major), 0 on degenerate faces, and the degenerate mask."""
+    cross = c.cross_norm[0]  # 2 * area
+    skip = degenerate_faces(cross, c.a2.T)  # the three squared edge lengths
+    cot = c.dot / np.where(skip, 1.0, cross)
+    cot[:, skip] = 0.0
+    return cot, skip
 
 
 def cotan_laplacian_intrinsic(l_sq, F, n=None):
@@ -162,3 +166,18 @@ def _assemble(cot, skip, F, n):
     rows = np.concatenate([i, j, np.arange(n)])
     cols = np.concatenate([j, i, np.arange(n)])
     return sp.csr_matrix((np.concatenate([w, w, diag]), (rows, cols)), shape=(n, n))
+
+
+def _area_gradient(cot, c, F, n):
+    """``-(L @ V)`` straight from the faces: sum over corners of ``cot/2 (V_i - V_j)``, no matrix.
+
+    Vertex i of a face gets ``-(cot_{i+1} b_i + cot_{i+2} a_i) / 2`` (edges (i, i+2) and
+    (i, i+1), opposite corners i+1 and i+2): differences of positions first, as in
+    :func:`mean_curvature_normal`.
+    """
+    d = c.b * cot[[1, 2, 0]]
+    d += c.a * cot[[2, 0, 1]]
+    out = np.empty((n, 3))
+    for k in range(3):
+        out[:, k] = -0.5 * corner_sum(c, d[k], n)
+    return out

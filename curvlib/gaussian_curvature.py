@@ -2,9 +2,11 @@
 
 import numpy as np
 
-from .angle_defect import angle_defect
+from ._corners import corners
+from .angle_defect import _defect
 from .check_mesh import MeshError, _some, check_mesh
-from .vertex_areas import vertex_areas
+from .internal_angles import _internal_angles
+from .vertex_areas import VERTEX_AREA_KINDS, _vertex_areas, vertex_areas
 
 __all__ = ["gaussian_curvature"]
 
@@ -60,10 +62,13 @@ def gaussian_curvature(V, F, *, integrated=False, area="mixed"):
     True
     """
     V, F = check_mesh(V, F)
-    defect = angle_defect(V, F)
+    if not integrated and area not in VERTEX_AREA_KINDS:
+        vertex_areas(V[:0], F[:0], kind=area)  # raises the usual message
+    c = corners(V, F)
+    defect = _defect(_internal_angles(c).T, F, len(V))
     if integrated:
         return defect
-    A = vertex_areas(V, F, kind=area)
+    A = _vertex_areas(c, F, len(V), area)
     referenced = np.bincount(F.ravel(), minlength=len(V)) > 0
     bad = referenced & ~(A > 0)
     if bad.any():

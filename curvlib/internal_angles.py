@@ -2,6 +2,7 @@
 
 import numpy as np
 
+from ._corners import corners
 from .check_mesh import MeshError, check_mesh
 
 __all__ = ["internal_angles", "internal_angles_intrinsic"]
@@ -39,10 +40,12 @@ def internal_angles(V, F):
     array([[90., 45., 45.]])
     """
     V, F = check_mesh(V, F)
-    P = V[F]
-    a = np.roll(P, -1, axis=1) - P
-    b = np.roll(P, -2, axis=1) - P
-    return np.arctan2(np.linalg.norm(np.cross(a, b), axis=2), np.einsum("fij,fij->fi", a, b))
+    return _internal_angles(corners(V, F)).T.copy()
+
+
+def _internal_angles(c):
+    """(3, m) corner angles (corner-major) from precomputed :class:`curvlib._corners.Corners`."""
+    return np.arctan2(c.cross_norm, c.dot)
 
 
 def internal_angles_intrinsic(l_sq):

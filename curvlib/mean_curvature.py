@@ -2,13 +2,14 @@
 
 import numpy as np
 
+from ._corners import corners, dot3
 from .check_mesh import MeshError, _some, check_mesh
+from .cotan_laplacian import _area_gradient, _corner_cotangents
 from .dihedral_angles import dihedral_angles
 from .edges import edges
-from .mean_curvature_normal import mean_curvature_normal
-from .orientation_consistent import misoriented_edges
-from .vertex_areas import vertex_areas
-from .vertex_normals import vertex_normals
+from .orientation_consistent import _any_misoriented, misoriented_edges
+from .vertex_areas import VERTEX_AREA_KINDS, _vertex_areas, vertex_areas
+from .vertex_normals import _vertex_normals
 
 __all__ = ["mean_curvature", "MEAN_CURVATURE_METHODS"]
 
@@ -101,8 +102,11 @@ def mean_curvature(V, F, *, method="cotan", integrated=False, area="mixed"):
     if method not in MEAN_CURVATURE_METHODS:
         raise MeshError(f"unknown mean curvature method {method!r}; choose one of {', '.join(MEAN_CURVATURE_METHODS)}")
     V, F = check_mesh(V, F)
-    bad = misoriented_edges(F)
-    if len(bad.edge):
+    if not integrated and area not in VERTEX_AREA_KINDS:
+        vertex_areas(V[:0], F[:0], kind=area)  # raises the usual message
+    topo = edges(F)
+    if _any_misoriented(F, topo):
+        bad = misoriented_edges(F)
         raise MeshError(
             f"the faces are not consistently oriented: {len(bad.edge)} edge(s) are traversed in the same "
             f"direction by both their faces, e.g. edge {bad.E[0].tolist()} of faces {bad.faces[0].tolist()} "
@@ -110,16 +114,18 @@ def mean_curvature(V, F, *, method="cotan", integrated=False, area="mixed"):
             "Fix with F = curvlib.oriented_faces(F, V)"
         )
     n = len(V)
+    c = corners(V, F)
     if method == "cotan":
-        N = vertex_normals(V, F, weighting="max")
-        Hint = 0.5 * np.einsum("ij,ij->i", mean_curvature_normal(V, F), N)
+        N = _vertex_normals(c, F, n, "max")
+        cot, _ = _corner_cotangents(c)
+        Hint = 0.5 * dot3(_area_gradient(cot, c, F, n).T, N.T)
     else:
-        E = edges(F).E
+        E = topo.E
         w = 0.25 * np.linalg.norm(V[E[:, 1]] - V[E[:, 0]], axis=1) * dihedral_angles(V, F)
         Hint = np.bincount(E[:, 0], weights=w, minlength=n) + np.bincount(E[:, 1], weights=w, minlength=n)
     if integrated:
         return Hint
-    A = vertex_areas(V, F, kind=area)
+    A = _vertex_areas(c, F, n, area)
     referenced = np.bincount(F.ravel(), minlength=n) > 0
     zero = referenced & ~(A > 0)
     if zero.any():

@@ -3,7 +3,8 @@
 import numpy as np
 
 from .check_mesh import check_mesh
-from .cotan_laplacian import cotan_laplacian
+from ._corners import corners
+from .cotan_laplacian import _area_gradient, _corner_cotangents
 
 __all__ = ["mean_curvature_normal"]
 
@@ -61,10 +62,9 @@ def mean_curvature_normal(V, F):
     True
     """
     V, F = check_mesh(V, F)
-    L = cotan_laplacian(V, F).tocoo()
-    off = L.row != L.col
-    i, j, w = L.row[off], L.col[off], L.data[off]
     # sum_j w_ij (V_i - V_j) equals -(L V)_i, but differences first avoid the
-    # cancellation of |V| ~ R down to |L V| ~ h^2 / R (error eps R / h, not eps R^2 / h^2)
-    d = w[:, None] * (V[i] - V[j])
-    return np.stack([np.bincount(i, weights=d[:, k], minlength=len(V)) for k in range(3)], axis=1)
+    # cancellation of |V| ~ R down to |L V| ~ h^2 / R (error eps R / h, not eps R^2 / h^2);
+    # summed face by face, without assembling L
+    c = corners(V, F)
+    cot, _ = _corner_cotangents(c)
+    return _area_gradient(cot, c, F, len(V))

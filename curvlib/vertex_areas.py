@@ -3,12 +3,15 @@
 import numpy as np
 
 from . import _tol
+from ._corners import corner_sum, corners
 from .check_mesh import MeshError, check_mesh
 
 __all__ = ["vertex_areas", "corner_areas", "VERTEX_AREA_KINDS"]
 
 #: The kinds of dual cell :func:`vertex_areas` knows.
 VERTEX_AREA_KINDS = ("mixed", "barycentric", "circumcentric")
+
+_NEXT1, _NEXT2 = [1, 2, 0], [2, 0, 1]  # column i -> i+1, i+2 (np.roll(x, -1), np.roll(x, -2))
 
 
 def corner_areas(V, F, kind="mixed"):
@@ -48,28 +51,30 @@ def corner_areas(V, F, kind="mixed"):
     if kind not in VERTEX_AREA_KINDS:
         raise MeshError(f"unknown vertex area kind {kind!r}; choose one of {', '.join(VERTEX_AREA_KINDS)}")
     V, F = check_mesh(V, F)
-    P = V[F]
-    a = np.roll(P, -1, axis=1) - P  # edge from corner i to i+1
-    b = np.roll(P, -2, axis=1) - P  # edge from corner i to i+2
-    dot = np.einsum("fij,fij->fi", a, b)  # dot[f, i] = |a||b| cos(theta_i)
-    cross2 = np.linalg.norm(np.cross(P[:, 1] - P[:, 0], P[:, 2] - P[:, 0]), axis=1)  # 2 * area
+    return _corner_areas(corners(V, F), kind).T.copy()
+
+
+def _corner_areas(c, kind):
+    """(3, m) corner areas (corner-major) from precomputed :class:`curvlib._corners.Corners` (kind checked)."""
+    dot = c.dot  # dot[i, f] = |a||b| cos(theta_i)
+    cross2 = c.cross_norm[0]  # 2 * area
     area = 0.5 * cross2
-    l_sq = np.einsum("fij,fij->fi", a, a)  # |e_{i,i+1}|^2
-    scale = np.max(l_sq, axis=1)
+    l_sq = c.a2  # |e_{i,i+1}|^2
+    scale = np.max(l_sq, axis=0)
     degenerate = cross2 <= _tol.DEGENERATE * scale
     if kind == "barycentric":
-        C = np.repeat(area[:, None] / 3.0, 3, axis=1)
+        C = np.repeat(area[None, :] / 3.0, 3, axis=0)
     else:
         safe = np.where(degenerate, 1.0, cross2)
-        cot = dot / safe[:, None]  # cot of the angle at each corner
+        cot = dot / safe  # cot of the angle at each corner
         # corner i: edge (i, i+1) has the opposite angle at i+2, edge (i, i+2) at i+1
-        C = (l_sq * np.roll(cot, -2, axis=1) + np.roll(l_sq, -2, axis=1) * np.roll(cot, -1, axis=1)) / 8.0
+        C = (l_sq * cot[_NEXT2] + l_sq[_NEXT2] * cot[_NEXT1]) / 8.0
         if kind == "mixed":
             obtuse = dot < 0
-            any_obtuse = obtuse.any(axis=1)
-            fallback = np.where(obtuse, area[:, None] / 2.0, area[:, None] / 4.0)
-            C = np.where(any_obtuse[:, None], fallback, C)
-    C[degenerate] = 0.0
+            any_obtuse = obtuse.any(axis=0)
+            fallback = np.where(obtuse, area / 2.0, area / 4.0)
+            C = np.where(any_obtuse, fallback, C)
+    C[:, degenerate] = 0.0
     return C
 
 
@@ -106,6 +111,12 @@ def vertex_areas(V, F, kind="mixed"):
     >>> float(curvlib.vertex_areas(V, [[0, 1, 2]]).sum())
     0.5
     """
+    if kind not in VERTEX_AREA_KINDS:
+        raise MeshError(f"unknown vertex area kind {kind!r}; choose one of {', '.join(VERTEX_AREA_KINDS)}")
     V, F = check_mesh(V, F)
-    C = corner_areas(V, F, kind)
-    return np.bincount(F.ravel(), weights=C.ravel(), minlength=len(V))
+    return _vertex_areas(corners(V, F), F, len(V), kind)
+
+
+def _vertex_areas(c, F, n, kind):
+    """:func:`vertex_areas` of a checked mesh from precomputed corners (kind checked)."""
+    return corner_sum(c, _corner_areas(c, kind), n)

@@ -2,6 +2,7 @@
 
 import numpy as np
 
+from ._corners import corner_sum, corners, dot3
 from ._degenerate import degenerate_faces
 from .check_mesh import MeshError, check_mesh
 
@@ -73,31 +74,34 @@ def vertex_normals(V, F, weighting="area"):
     if weighting not in VERTEX_NORMAL_WEIGHTINGS:
         raise MeshError(f"unknown vertex normal weighting {weighting!r}; choose one of {', '.join(VERTEX_NORMAL_WEIGHTINGS)}")
     V, F = check_mesh(V, F)
-    P = V[F]
-    a = np.roll(P, -1, axis=1) - P  # corner i -> i+1
-    b = np.roll(P, -2, axis=1) - P  # corner i -> i+2
-    c = np.cross(a, b)  # (m, 3, 3): the same face normal (2 A n) at each corner
-    cross_norm = np.linalg.norm(c[:, 0], axis=1)
-    a2 = np.einsum("fij,fij->fi", a, a)
-    ok = ~degenerate_faces(cross_norm, a2)
-    c[~ok] = 0.0
+    return _vertex_normals(corners(V, F), F, len(V), weighting)
+
+
+def _vertex_normals(cs, F, n, weighting):
+    """:func:`vertex_normals` of a checked mesh from precomputed corners (weighting checked)."""
+    c = cs.cross.copy()  # (3, 3, m): the same face normal (2 A n) at each corner
+    cross_norm = cs.cross_norm[0]
+    a2 = cs.a2
+    ok = ~degenerate_faces(cross_norm, a2.T)
+    c[:, :, ~ok] = 0.0
     if weighting == "area":
         W = c
     else:
         safe = np.where(ok, cross_norm, 1.0)
-        unit = c / safe[:, None, None]
+        unit = c / safe
         if weighting == "uniform":
             W = unit
         elif weighting == "angle":
-            theta = np.arctan2(cross_norm[:, None], np.einsum("fij,fij->fi", a, b))
-            W = unit * theta[:, :, None]
+            theta = np.arctan2(cross_norm, cs.dot)
+            W = unit * theta
         else:  # max
-            b2 = np.roll(a2, -2, axis=1)  # |b_i|^2 = |edge (i, i+2)|^2 = a2 of corner i+2
-            W = c / np.where(ok[:, None], a2 * b2, 1.0)[:, :, None]
-    n = len(V)
-    N = np.stack([np.bincount(F.ravel(), weights=W[:, :, k].ravel(), minlength=n) for k in range(3)], axis=1)
-    total = np.bincount(F.ravel(), weights=np.linalg.norm(W, axis=2).ravel(), minlength=n)
-    norm = np.linalg.norm(N, axis=1)
+            b2 = a2[[2, 0, 1]]  # |b_i|^2 = |edge (i, i+2)|^2 = a2 of corner i+2
+            W = c / np.where(ok, a2 * b2, 1.0)
+    N = np.empty((n, 3))
+    for k in range(3):
+        N[:, k] = corner_sum(cs, W[k], n)
+    total = corner_sum(cs, np.sqrt(dot3(W, W)), n)
+    norm = np.sqrt(dot3(N.T, N.T))
     good = norm > 1e-14 * total
     out = np.zeros_like(N)
     out[good] = N[good] / norm[good, None]
