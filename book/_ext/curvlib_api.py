@@ -53,7 +53,9 @@ def _entry(modname, name, obj):
     """MyST markup documenting one object (the page is a MyST document)."""
     full = f"{modname}.{name}"
     if inspect.ismodule(obj):
-        return [f"See [{obj.__name__}](#api-{obj.__name__.replace('.', '-')}) below.", ""]
+        if obj.__name__ in dict(SUBPACKAGES):
+            return [f"See [{obj.__name__}](#api-{obj.__name__.replace('.', '-')}) below.", ""]
+        return ["```{eval-rst}", f".. automodule:: {obj.__name__}", "   :members:", "```", ""]
     # autodoc emits reStructuredText, so each entry is an eval-rst block
     if inspect.isclass(obj):
         return ["```{eval-rst}", f".. autoclass:: {full}", "   :members:", "```", ""]
