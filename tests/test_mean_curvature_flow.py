@@ -18,8 +18,8 @@ def _spread(X):
 
 
 @pytest.mark.parametrize("scheme, dt, tol", [
-    # measured on icosphere(3) up to t = 0.2 (R = 0.447): explicit 1.8e-3 (forward Euler leads,
-    # backward Euler lags by O(dt)), implicit and conformal 5.3e-3; the conformal flow equals the
+    # measured on icosphere(3) up to t = 0.2 (R = 0.447): explicit 1.8e-3 (all schemes lag behind
+    # the exact law, backward Euler by a further O(dt)), implicit and conformal 5.3e-3; the conformal flow equals the
     # implicit one on a sphere (cotangents are scale-invariant)
     ("explicit", 1e-3, 3e-3),
     ("implicit", 1e-3, 8e-3),
