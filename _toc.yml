@@ -8,6 +8,11 @@ parts:
     chapters:
       - file: book/gaussian-curvature
       - file: book/mean-curvature
-  - caption: Reference
+  - caption: Beyond surfaces (§5.8)
     chapters:
+      - file: book/generalizations
+  - caption: curvlib in practice
+    chapters:
+      - file: book/real-meshes
+      - file: book/reliability
       - file: book/api

@@ -18,7 +18,8 @@ env["PATH"] = f"{bindir}{os.pathsep}{env.get('PATH', '')}"
 env.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 env.setdefault("PYVISTA_OFF_SCREEN", "true")
 env.setdefault("PYVISTA_JUPYTER_BACKEND", "static")
-env.setdefault("MPLBACKEND", "Agg")
+# notebooks draw matplotlib figures inline (an Agg backend would silently drop every plt.show())
+env["MPLBACKEND"] = "module://matplotlib_inline.backend_inline"
 env.setdefault("PYDEVD_DISABLE_FILE_VALIDATION", "1")
 
 subprocess.run([sys.executable, str(root / "scripts" / "cache_guard.py")], check=True, cwd=root)

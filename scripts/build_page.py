@@ -69,8 +69,9 @@ env = dict(os.environ)
 bindir = pathlib.Path(sys.executable).parent
 env["PATH"] = f"{bindir}{os.pathsep}{env.get('PATH', '')}"
 for k, v in {"VTK_DEFAULT_OPENGL_WINDOW": "vtkEGLRenderWindow", "PYVISTA_OFF_SCREEN": "true",
-             "PYVISTA_JUPYTER_BACKEND": "static", "MPLBACKEND": "Agg", "PYDEVD_DISABLE_FILE_VALIDATION": "1"}.items():
+             "PYVISTA_JUPYTER_BACKEND": "static", "PYDEVD_DISABLE_FILE_VALIDATION": "1"}.items():
     env.setdefault(k, v)
+env["MPLBACKEND"] = "module://matplotlib_inline.backend_inline"  # inline figures, whatever the caller has set
 proc = subprocess.run([str(bindir / "jupyter-book"), "build", ".", "--builder", "html", "-W", "--keep-going", "--all"],
                       cwd=work, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 log = work / "build.log"

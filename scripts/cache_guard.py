@@ -19,7 +19,8 @@ views = root / "_build" / ".views"
 stamp = root / "_build" / ".cache-key"
 
 h = hashlib.sha256()
-files = sorted((root / "curvlib").rglob("*.py")) + [root / "requirements.txt", root / "_config.yml", root / "package-lock.json"]
+files = sorted((root / "curvlib").rglob("*.py")) + sorted((root / "curvlib").rglob("*.js")) + [
+    root / "requirements.txt", root / "_config.yml", root / "package-lock.json", root / "scripts" / "build_book.py"]
 for path in files:
     if path.exists():
         h.update(str(path.relative_to(root)).encode())

@@ -49,6 +49,24 @@ def test_no_page_references_a_cdn(built_book):
         assert not srcs, f"{page}.html loads {srcs[:3]} from the network"
 
 
+def _figure_cells(page):
+    """Number of code cells of a page that display a figure (plt.show() or a plotter's .show())."""
+    root = pathlib.Path(__file__).resolve().parents[2]
+    text = (root / f"{page}.md").read_text()
+    cells = re.findall(r"```\{code-cell\}[^\n]*\n(.*?)```", text, flags=re.S)
+    return sum(1 for c in cells if re.search(r"^[^#\n]*\.show\(", c, flags=re.M))
+
+
+def test_every_figure_cell_shows_a_figure(built_book):
+    """A cell that calls .show() must leave an image in the page (an Agg backend would drop it)."""
+    for page in pages():
+        if not (pathlib.Path(__file__).resolve().parents[2] / f"{page}.md").exists():
+            continue
+        html = (built_book / f"{page}.html").read_text()
+        images = html.count("<img")
+        assert images >= _figure_cells(page), f"{page}: {_figure_cells(page)} figure cells but {images} images"
+
+
 def _blank(png_bytes):
     """True if an image is (nearly) one flat colour."""
     from PIL import Image
@@ -74,6 +92,7 @@ def test_page_renders_offline(built_book, browser, page):
         tab.evaluate("() => MathJax.startup.promise")
 
     # math: every math element typeset, and no raw TeX left in the prose
+    assert tab.locator("mjx-merror").count() == 0, f"{page}: MathJax reports an error in a formula"
     n_math = tab.locator("main .math").count()
     n_done = tab.locator("main .math mjx-container, main mjx-container").count()
     assert n_done >= n_math, f"{page}: {n_math - n_done} of {n_math} math elements not typeset"
