@@ -6,8 +6,8 @@ from ._tensor_frames import check_rings, face_star, principal_from_tensor, resul
 from .check_mesh import check_mesh
 from .dihedral_angles import dihedral_angles
 from .edges import edges
-from .face_areas import face_areas
-from .vertex_normals import vertex_normals
+from ._corners import corners
+from .vertex_normals import _vertex_normals
 
 __all__ = ["normal_cycle_curvature"]
 
@@ -91,8 +91,9 @@ def normal_cycle_curvature(V, F, *, rings=2):
     Tf = Te[topo.face_edge].sum(axis=1)          # (m, 6): each face's share of its edges
     star = face_star(F, n, rings)
     Tv = star @ Tf
-    Av = star @ face_areas(V, F)
-    N = vertex_normals(V, F, weighting="area")
+    c = corners(V, F)  # shared by the face areas and the normals
+    Av = star @ (0.5 * c.cross_norm[0])
+    N = _vertex_normals(c, F, n, "area")
     valid = (Av > 0) & (np.linalg.norm(N, axis=1) > 0.5)
     Tv = Tv / np.where(valid, Av, 1.0)[:, None]
     T1, T2 = tangent_frames(N)

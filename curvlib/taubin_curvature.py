@@ -5,8 +5,8 @@ import numpy as np
 from ._tensor_frames import principal_from_tensor, result, tangent_frames
 from .check_mesh import check_mesh
 from .edges import edges
-from .face_areas import face_areas
-from .vertex_normals import vertex_normals
+from ._corners import corners
+from .vertex_normals import _vertex_normals
 
 __all__ = ["taubin_curvature"]
 
@@ -76,11 +76,12 @@ def taubin_curvature(V, F):
     """
     V, F = check_mesh(V, F)
     n = len(V)
-    N = vertex_normals(V, F, weighting="area")
+    c = corners(V, F)  # shared by the normals and the face areas
+    N = _vertex_normals(c, F, n, "area")
     T1, T2 = tangent_frames(N)
     topo = edges(F)
     E = topo.E
-    w_edge = np.bincount(topo.face_edge.ravel(), weights=np.repeat(face_areas(V, F), 3), minlength=len(E))
+    w_edge = np.bincount(topo.face_edge.ravel(), weights=np.repeat(0.5 * c.cross_norm[0], 3), minlength=len(E))
     # both directions of every edge: v = tail, u = head
     v = np.concatenate([E[:, 0], E[:, 1]])
     u = np.concatenate([E[:, 1], E[:, 0]])
