@@ -114,10 +114,10 @@ def adjacency(F, n):
 def ring_matrix(F, n, rings):
     """Boolean-valued (n, n) CSR: entry (i, j) = 1 iff j is in the `rings`-ring of i (i itself included)."""
     A = adjacency(F, n)
-    Rk = sp.identity(n, dtype=np.int8, format="csr")
-    step = (A + Rk).tocsr()
+    step = (A + sp.identity(n, dtype=np.int8, format="csr")).tocsr()
     step.data[:] = 1
-    for _ in range(rings):
+    Rk = step.copy()  # the 1-ring; each product adds a ring (no product with the identity first)
+    for _ in range(rings - 1):
         Rk = (Rk @ step).tocsr()
         Rk.data[:] = 1
     Rk.sort_indices()

@@ -20,18 +20,19 @@ def _normal_equations(V, R, T1, T2, N, h):
     indptr, indices = R.indptr, R.indices
     out = np.zeros((n, 20))
     lengths = np.diff(indptr)
+    # coordinate-major copies: 1D gathers and np.repeat (rows are sorted) instead of (k, 3) fancy indexing
+    Vc = [np.ascontiguousarray(V[:, k]) for k in range(3)]
+    frames = [[np.ascontiguousarray(X[:, k]) for k in range(3)] for X in (T1, T2, N)]
     start = 0
     while start < n:
         stop = int(np.searchsorted(indptr, indptr[start] + _CHUNK, side="right"))
         stop = min(max(stop - 1, start + 1), n)
         lo, hi = indptr[start], indptr[stop]
         if hi > lo:
-            rows = np.repeat(np.arange(start, stop), lengths[start:stop])
             cols = indices[lo:hi]
-            d = (V[cols] - V[rows]) / h
-            x = np.einsum("ij,ij->i", d, T1[rows])
-            y = np.einsum("ij,ij->i", d, T2[rows])
-            z = np.einsum("ij,ij->i", d, N[rows])
+            cnt = lengths[start:stop]
+            d = [(Vc[k][cols] - np.repeat(Vc[k][start:stop], cnt)) / h for k in range(3)]
+            x, y, z = (sum(d[k] * np.repeat(X[k][start:stop], cnt) for k in range(3)) for X in frames)
             phi = (x * x, x * y, y * y, x, y)
             prod = np.empty((20, hi - lo))
             for k, (i, j) in enumerate(zip(*np.triu_indices(5))):
