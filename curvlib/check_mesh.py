@@ -160,11 +160,13 @@ def _check_faces(F, n):
     if arr.shape[0] == 0:
         raise MeshError("F is empty: the mesh has no faces")
     arr = np.ascontiguousarray(arr, dtype=np.int64)
-    neg = (arr < 0).any(axis=1)
+    # fast path: two reductions instead of per-face masks (built only for the message)
+    lo, hi = int(arr.min()), int(arr.max())
+    neg = (arr < 0).any(axis=1) if lo < 0 else np.zeros(0, bool)
     if neg.any():
         f = int(np.flatnonzero(neg)[0])
         raise MeshError(f"F has negative vertex indices in {_count(int(neg.sum()), 'face')}, e.g. face {f}: {arr[f].tolist()} (faces {_some(np.flatnonzero(neg))})")
-    high = (arr >= n).any(axis=1)
+    high = (arr >= n).any(axis=1) if hi >= n else np.zeros(0, bool)
     if high.any():
         f = int(np.flatnonzero(high)[0])
         worst = int(arr[f].max())

@@ -85,7 +85,8 @@ def _corner_cotangents(c):
     cross = c.cross_norm[0]  # 2 * area
     skip = degenerate_faces(cross, c.a2.T)  # the three squared edge lengths
     cot = c.dot / np.where(skip, 1.0, cross)
-    cot[:, skip] = 0.0
+    if skip.any():
+        cot[:, skip] = 0.0
     return cot, skip
 
 

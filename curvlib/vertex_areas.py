@@ -74,7 +74,8 @@ def _corner_areas(c, kind):
             any_obtuse = obtuse.any(axis=0)
             fallback = np.where(obtuse, area / 2.0, area / 4.0)
             C = np.where(any_obtuse, fallback, C)
-    C[:, degenerate] = 0.0
+    if degenerate.any():
+        C[:, degenerate] = 0.0
     return C
 
 

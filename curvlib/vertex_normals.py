@@ -79,11 +79,13 @@ def vertex_normals(V, F, weighting="area"):
 
 def _vertex_normals(cs, F, n, weighting):
     """:func:`vertex_normals` of a checked mesh from precomputed corners (weighting checked)."""
-    c = cs.cross.copy()  # (3, 3, m): the same face normal (2 A n) at each corner
     cross_norm = cs.cross_norm[0]
     a2 = cs.a2
     ok = ~degenerate_faces(cross_norm, a2.T)
-    c[:, :, ~ok] = 0.0
+    c = cs.cross  # (3, 3, m): the same face normal (2 A n) at each corner
+    if not ok.all():
+        c = c.copy()
+        c[:, :, ~ok] = 0.0
     if weighting == "area":
         W = c
     else:
