@@ -63,6 +63,31 @@ def edges(F):
     return EdgeTopology(E, face_edge, count)
 
 
+_FORWARD = 1 << 32  # packs "half-edges running from the smaller vertex" above the count
+
+
+def _edge_counts(F):
+    """Unique edges with their face count and forward half-edge count, without face_edge (F int64, non-empty).
+
+    Returns ``(E, count, forward)``: as :func:`edges`' E and count, and how many
+    of the half-edges of each edge run from ``E[:, 0]`` to ``E[:, 1]`` (an edge
+    of two consistently oriented faces has exactly 1). One CSR build: the
+    data ``1 + 2^32 [tail < head]`` sums to both counts at once.
+    """
+    n = int(F.max()) + 1
+    tail, head = F[:, [1, 2, 0]].ravel(), F[:, [2, 0, 1]].ravel()
+    fwd = tail < head
+    lo, hi = np.where(fwd, tail, head), np.where(fwd, head, tail)
+    if n < 2**31 - 1:  # scipy's index type: spares it a checked conversion
+        lo, hi = lo.astype(np.int32), hi.astype(np.int32)
+    A = sp.csr_matrix((np.where(fwd, 1 + _FORWARD, 1).astype(np.int64), (lo, hi)), shape=(n, n))
+    A.sum_duplicates()
+    E = np.empty((len(A.data), 2), dtype=np.int64)
+    E[:, 0] = np.repeat(np.arange(n), np.diff(A.indptr))
+    E[:, 1] = A.indices
+    return E, A.data & (_FORWARD - 1), A.data >> 32
+
+
 def _stable_order(keys, k):
     """``np.argsort(keys, kind="stable")`` for integer keys in ``0..k-1``, by a counting sort (scipy)."""
     m = len(keys)
