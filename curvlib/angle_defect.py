@@ -10,11 +10,11 @@ from .internal_angles import _internal_angles, internal_angles_intrinsic
 __all__ = ["angle_defect", "angle_defect_intrinsic"]
 
 
-def _defect(theta, F, n):
+def _defect(theta, F, n, boundary=None):
     total = np.bincount(F.ravel(), weights=theta.ravel(), minlength=n)
     defect = 2.0 * np.pi - total
     referenced = np.bincount(F.ravel(), minlength=n) > 0
-    defect[boundary_vertices(F, n) | ~referenced] = 0.0
+    defect[(boundary_vertices(F, n) if boundary is None else boundary) | ~referenced] = 0.0
     return defect
 
 

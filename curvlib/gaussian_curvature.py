@@ -64,8 +64,16 @@ def gaussian_curvature(V, F, *, integrated=False, area="mixed"):
     V, F = check_mesh(V, F)
     if not integrated and area not in VERTEX_AREA_KINDS:
         vertex_areas(V[:0], F[:0], kind=area)  # raises the usual message
-    c = corners(V, F)
-    defect = _defect(_internal_angles(c).T, F, len(V))
+    return _gaussian_curvature(V, F, integrated, area, corners(V, F))
+
+
+def _gaussian_curvature(V, F, integrated, area, c, counts=None):
+    """:func:`gaussian_curvature` of a checked mesh from shared corners (and ``_edge_counts``)."""
+    boundary = None
+    if counts is not None:
+        E, count, _ = counts
+        boundary = np.bincount(E[count == 1].ravel(), minlength=len(V)) > 0
+    defect = _defect(_internal_angles(c).T, F, len(V), boundary)
     if integrated:
         return defect
     A = _vertex_areas(c, F, len(V), area)

@@ -6,8 +6,8 @@ from ._corners import corners, dot3
 from .check_mesh import MeshError, _some, check_mesh
 from .cotan_laplacian import _area_gradient, _corner_cotangents
 from .dihedral_angles import dihedral_angles
-from .edges import edges
-from .orientation_consistent import _any_misoriented, misoriented_edges
+from .edges import _edge_counts, edges
+from .orientation_consistent import misoriented_edges
 from .vertex_areas import VERTEX_AREA_KINDS, _vertex_areas, vertex_areas
 from .vertex_normals import _vertex_normals
 
@@ -104,8 +104,13 @@ def mean_curvature(V, F, *, method="cotan", integrated=False, area="mixed"):
     V, F = check_mesh(V, F)
     if not integrated and area not in VERTEX_AREA_KINDS:
         vertex_areas(V[:0], F[:0], kind=area)  # raises the usual message
-    topo = edges(F)
-    if _any_misoriented(F, topo):
+    return _mean_curvature(V, F, method, integrated, area, corners(V, F), _edge_counts(F))
+
+
+def _mean_curvature(V, F, method, integrated, area, c, counts):
+    """:func:`mean_curvature` of a checked mesh from shared corners and ``_edge_counts``."""
+    _, count, forward = counts
+    if ((count == 2) & (forward != 1)).any():  # misoriented: both half-edges the same way
         bad = misoriented_edges(F)
         raise MeshError(
             f"the faces are not consistently oriented: {len(bad.edge)} edge(s) are traversed in the same "
@@ -114,13 +119,12 @@ def mean_curvature(V, F, *, method="cotan", integrated=False, area="mixed"):
             "Fix with F = curvlib.oriented_faces(F, V)"
         )
     n = len(V)
-    c = corners(V, F)
     if method == "cotan":
         N = _vertex_normals(c, F, n, "max")
         cot, _ = _corner_cotangents(c)
         Hint = 0.5 * dot3(_area_gradient(cot, c, F, n).T, N.T)
     else:
-        E = topo.E
+        E = edges(F).E
         w = 0.25 * np.linalg.norm(V[E[:, 1]] - V[E[:, 0]], axis=1) * dihedral_angles(V, F)
         Hint = np.bincount(E[:, 0], weights=w, minlength=n) + np.bincount(E[:, 1], weights=w, minlength=n)
     if integrated:
