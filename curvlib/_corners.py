@@ -60,7 +60,12 @@ def corners(V, F):
         np.subtract(p1, p0, out=a[k, 0])
         np.subtract(p2, p1, out=a[k, 1])
         np.subtract(p0, p2, out=a[k, 2])
-    b = -a[:, [2, 0, 1]]   # b_i = P_{i+2} - P_i = -(P_i - P_{i+2}) = -a_{i+2}, exactly
+    b = np.empty((3, 3, m))
+    for k in range(3):
+        p0, p1, p2 = VT[k][FT[0]], VT[k][FT[1]], VT[k][FT[2]]
+        np.subtract(p2, p0, out=b[k, 0])   # differences, not -a: keeps the sign of zeros
+        np.subtract(p0, p1, out=b[k, 1])
+        np.subtract(p1, p2, out=b[k, 2])
     c = cross3(a, b)
     return Corners(a, b, c, np.sqrt(dot3(c, c)), dot3(a, b), dot3(a, a), FT.ravel())
 

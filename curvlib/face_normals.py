@@ -2,6 +2,7 @@
 
 import numpy as np
 
+from ._corners import corners
 from ._degenerate import degenerate_faces
 from .check_mesh import check_mesh
 
@@ -45,11 +46,11 @@ def face_normals(V, F):
            [ 0.,  0.,  0.]])
     """
     V, F = check_mesh(V, F)
-    P = V[F]
-    c = np.cross(P[:, 1] - P[:, 0], P[:, 2] - P[:, 0])
-    norm = np.linalg.norm(c, axis=1)
-    d = np.roll(P, -1, axis=1) - P
-    bad = degenerate_faces(norm, np.einsum("fij,fij->fi", d, d))
-    N = np.zeros_like(c)
-    N[~bad] = c[~bad] / norm[~bad, None]
+    cs = corners(V, F)
+    c = cs.cross[:, 0].T  # (v1 - v0) x (v2 - v0), the cross product at corner 0
+    norm = cs.cross_norm[0]
+    bad = degenerate_faces(norm, cs.a2.T)
+    N = np.zeros(c.shape)
+    good = ~bad
+    N[good] = c[good] / norm[good, None]
     return N
