@@ -4,6 +4,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ._corners import cross3, dot3
 from ._degenerate import degenerate_faces
 from ._tensor_frames import check_normals
 from .check_mesh import check_mesh
@@ -25,30 +26,32 @@ class FaceSecondFundamentalForms(NamedTuple):
 
 def _solve_face_forms(V, F, N, typeset=False):
     """(e, f, g), T, B, nf and the mask of non-degenerate faces, all faces at once."""
-    P = V[F]
+    # coordinate-major (k, edge, face) arrays: 1D gathers, no (m, 3, 3) einsums
+    VT, NT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(N.T), np.ascontiguousarray(F.T)
+    Pc = [[VT[k][FT[i]] for i in range(3)] for k in range(3)]
+    Nc = [[NT[k][FT[i]] for i in range(3)] for k in range(3)]
     # e_i opposite vertex i (errata 6): e0 = v2 - v1, e1 = v0 - v2, e2 = v1 - v0
-    e = np.stack([P[:, 2] - P[:, 1], P[:, 0] - P[:, 2], P[:, 1] - P[:, 0]], axis=1)
-    Nf = N[F]
+    e = np.array([[p[2] - p[1], p[0] - p[2], p[1] - p[0]] for p in Pc])
     if typeset:
         # the chapter's equations as typeset (errata 5): second components "(n_a . n_b) . v",
         # computed as the scalar n_a . n_b (about 1; the ". v" cannot apply to a scalar).
         # Any reading that loses the difference n_a - n_b behaves the same: least squares
         # then sees no turning of the normal along B, and a sphere of radius 2 gives
         # about (0.175, 0.325) instead of (0.5, 0.5) after the vertex averaging.
-        dn_dot = np.stack([np.einsum("ij,ij->i", Nf[:, 2], Nf[:, 1]), np.einsum("ij,ij->i", Nf[:, 0], Nf[:, 2]),
-                           np.einsum("ij,ij->i", Nf[:, 1], Nf[:, 0])], axis=1)
-    dn = np.stack([Nf[:, 2] - Nf[:, 1], Nf[:, 0] - Nf[:, 2], Nf[:, 1] - Nf[:, 0]], axis=1)
-    cr = np.cross(e[:, 0], e[:, 1])
-    cn = np.linalg.norm(cr, axis=1)
-    l_sq = np.einsum("fij,fij->fi", e, e)
+        dn_dot = np.stack([sum(Nc[k][a] * Nc[k][b] for k in range(3)) for a, b in ((2, 1), (0, 2), (1, 0))], axis=1)
+    dn = np.array([[q[2] - q[1], q[0] - q[2], q[1] - q[0]] for q in Nc])
+    cr = cross3(e[:, 0], e[:, 1])
+    cn = np.sqrt(dot3(cr, cr))
+    l_sq = dot3(e, e).T
     ok = ~degenerate_faces(cn, l_sq)
-    nf = cr / np.where(ok, cn, 1.0)[:, None]
-    T = e[:, 0] / np.sqrt(np.where(l_sq[:, 0] > 0, l_sq[:, 0], 1.0))[:, None]
-    B = np.cross(nf, T)
-    u = np.einsum("fij,fj->fi", e, T)
-    v = np.einsum("fij,fj->fi", e, B)
-    rt = np.einsum("fij,fj->fi", dn, T)
-    rb = dn_dot if typeset else np.einsum("fij,fj->fi", dn, B)
+    nf = cr / np.where(ok, cn, 1.0)
+    T = e[:, 0] / np.sqrt(np.where(l_sq[:, 0] > 0, l_sq[:, 0], 1.0))
+    B = cross3(nf, T)
+    u = dot3(e, T[:, None]).T
+    v = dot3(e, B[:, None]).T
+    rt = dot3(dn, T[:, None]).T
+    rb = dn_dot if typeset else dot3(dn, B[:, None]).T
+    T, B, nf = (np.ascontiguousarray(x.T) for x in (T, B, nf))
     # normal equations of  [u v 0; 0 u v] (e f g) = (rt, rb)  over the three edges
     uu, uv, vv = (u * u).sum(1), (u * v).sum(1), (v * v).sum(1)
     a11, a12, a13 = uu, uv, np.zeros_like(uu)
