@@ -54,8 +54,11 @@ def dihedral_angles(V, F):
     ([[0, 1]], 1.0)
     """
     V, F = check_mesh(V, F)
-    topo = edges(F)
-    N = face_normals(V, F)
+    return _dihedral_angles(V, F, edges(F), face_normals(V, F))
+
+
+def _dihedral_angles(V, F, topo, N):
+    """:func:`dihedral_angles` of a checked mesh from its :func:`edges` and face normals."""
     edge, f1, i1, f2, _, same = _edge_face_pairs(F, topo)
     tail, head = F[f1, (i1 + 1) % 3], F[f1, (i1 + 2) % 3]
     d = V[head] - V[tail]  # the edge as face f1 traverses it

@@ -46,7 +46,11 @@ def face_normals(V, F):
            [ 0.,  0.,  0.]])
     """
     V, F = check_mesh(V, F)
-    cs = corners(V, F)
+    return _face_normals(corners(V, F))
+
+
+def _face_normals(cs):
+    """:func:`face_normals` from precomputed :class:`curvlib._corners.Corners`."""
     c = cs.cross[:, 0].T  # (v1 - v0) x (v2 - v0), the cross product at corner 0
     norm = cs.cross_norm[0]
     bad = degenerate_faces(norm, cs.a2.T)

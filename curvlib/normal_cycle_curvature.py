@@ -4,7 +4,8 @@ import numpy as np
 
 from ._tensor_frames import check_rings, face_star, principal_from_tensor, result, tangent_frames
 from .check_mesh import check_mesh
-from .dihedral_angles import dihedral_angles
+from .dihedral_angles import _dihedral_angles
+from .face_normals import _face_normals
 from .edges import edges
 from ._corners import corners
 from .vertex_normals import _vertex_normals
@@ -84,14 +85,14 @@ def normal_cycle_curvature(V, F, *, rings=2):
     d = V[E[:, 1]] - V[E[:, 0]]
     l = np.linalg.norm(d, axis=1)
     # beta l ê ê^T = beta d d^T / l
-    s = dihedral_angles(V, F) / np.where(l > 0, l, 1.0)
+    c = corners(V, F)  # shared by the dihedral angles, the face areas and the normals
+    s = _dihedral_angles(V, F, topo, _face_normals(c)) / np.where(l > 0, l, 1.0)
     Te = s[:, None] * np.stack([d[:, 0] * d[:, 0], d[:, 0] * d[:, 1], d[:, 0] * d[:, 2],
                                 d[:, 1] * d[:, 1], d[:, 1] * d[:, 2], d[:, 2] * d[:, 2]], axis=1)
     Te /= np.maximum(topo.count, 1)[:, None]
     Tf = Te[topo.face_edge].sum(axis=1)          # (m, 6): each face's share of its edges
     star = face_star(F, n, rings)
     Tv = star @ Tf
-    c = corners(V, F)  # shared by the face areas and the normals
     Av = star @ (0.5 * c.cross_norm[0])
     N = _vertex_normals(c, F, n, "area")
     valid = (Av > 0) & (np.linalg.norm(N, axis=1) > 0.5)
