@@ -80,20 +80,24 @@ def student_sources():
 
 
 def build():
+    # the execution cache is shared with the reader edition (it is keyed on code cells, so a page
+    # whose code is unchanged by stripping reuses its outputs); guard it the same way
+    subprocess.run([sys.executable, str(ROOT / "scripts" / "cache_guard.py")], check=True, cwd=ROOT)
     src, total = student_sources()
+    views = ROOT / "_build" / ".views" / "views"
+    if views.is_dir():  # cached pages do not re-create their 3D views
+        shutil.copytree(views, src / "_build" / ".views" / "views", dirs_exist_ok=True)
     env = dict(os.environ)
+    env["MPLBACKEND"] = "module://matplotlib_inline.backend_inline"
     bindir = pathlib.Path(sys.executable).parent
     env["PATH"] = f"{bindir}{os.pathsep}{env.get('PATH', '')}"
     cmd = [str(bindir / "jupyter-book"), "build", str(src), "--builder", "html", "-W", "--keep-going",
            "--path-output", str(ROOT / "_build" / "student")]
-    code = subprocess.call(cmd, env=env)
+    code = subprocess.call(cmd, env=env, cwd=ROOT)
     if code:
         sys.exit(f"student edition build failed (exit {code})")
-    # the generated 3D views of the student build live beside its sources
-    views = src / "_build" / ".views" / "views"
     print(f"removed {total} solution blocks")
     print(f"The student edition is at: file://{ROOT / '_build' / 'student' / '_build' / 'html' / 'index.html'}")
-    return views
 
 
 def notebooks():

@@ -2,6 +2,7 @@
 
 import importlib.util
 import pathlib
+import re
 
 import pytest
 
@@ -62,6 +63,10 @@ def test_unterminated_gated_solution_is_an_error():
 
 
 def test_book_sources_strip_cleanly():
+    directive = re.compile(r"^(`{3,}|:{3,})\{solution", re.M)
+    stripped = 0
     for page in (ROOT / "book").glob("*.md"):
-        text, _ = student_edition.strip_solutions(page.read_text())
-        assert "solution-start" not in text and "{solution}" not in text, page.name
+        text, n = student_edition.strip_solutions(page.read_text())
+        stripped += n
+        assert not directive.search(text), page.name
+    assert stripped >= 7  # at least the seven exercises of §5.9 have solutions
