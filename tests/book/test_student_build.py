@@ -1,0 +1,72 @@
+"""The student edition, built for real: no solution's content survives in its HTML or notebooks.
+
+For every solution block of the book's sources, its distinctive lines (code
+and prose lines of some length) are searched for in the student HTML and in
+the student notebooks; none may appear. The reader edition, by contrast,
+must contain them (so the search can fail).
+"""
+
+import importlib.util
+import json
+import pathlib
+import re
+import subprocess
+import sys
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+pytestmark = pytest.mark.book
+
+spec = importlib.util.spec_from_file_location("student_edition", ROOT / "scripts" / "student_edition.py")
+student_edition = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(student_edition)
+
+
+def solution_lines():
+    """{page: [distinctive lines that only a solution contains]}."""
+    found = {}
+    for page in sorted((ROOT / "book").glob("*.md")):
+        text = page.read_text()
+        stripped, n = student_edition.strip_solutions(text)
+        if not n:
+            continue
+        kept = set(stripped.splitlines())
+        lines = [l.strip() for l in text.splitlines() if l not in kept]
+        lines = [l for l in lines if len(l) >= 30 and not l.startswith(("```", ":::", ":class:", ":label:", "#"))
+                 and not re.search(r"[$\\&<>]", l) and l not in stripped]  # only what solutions alone contain
+        found[page.stem] = lines
+    return found
+
+
+@pytest.fixture(scope="module")
+def student_build(built_book):
+    for what in ("book", "notebooks"):
+        proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "student_edition.py"), what], cwd=ROOT,
+                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        assert proc.returncode == 0, proc.stdout[-5000:]
+    return ROOT / "_build" / "student" / "_build" / "html", ROOT / "_build" / "notebooks"
+
+
+def _text_of_html(path):
+    import html as htmllib
+
+    return htmllib.unescape(re.sub(r"<[^>]+>", "", path.read_text()))
+
+
+def test_student_html_and_notebooks_have_no_solution_text(built_book, student_build):
+    html_dir, nb_dir = student_build
+    lines = solution_lines()
+    assert sum(map(len, lines.values())) >= 20, "too few solution lines to make the search meaningful"
+    for page, needles in lines.items():
+        reader = _text_of_html(built_book / "book" / f"{page}.html")
+        student = _text_of_html(html_dir / "book" / f"{page}.html")
+        nb_student = json.dumps(json.loads((nb_dir / "student" / f"{page}.ipynb").read_text()))
+        nb_teacher = json.dumps(json.loads((nb_dir / "instructor" / f"{page}.ipynb").read_text()))
+        present = [l for l in needles if l in reader]
+        assert present, f"{page}: no solution line found in the reader edition; the search is broken"
+        leaked_html = [l for l in needles if l in student]
+        leaked_nb = [l for l in needles if json.dumps(l)[1:-1] in nb_student]
+        assert not leaked_html, f"{page}: solution text in the student HTML: {leaked_html[:3]}"
+        assert not leaked_nb, f"{page}: solution text in the student notebook: {leaked_nb[:3]}"
+        assert any(json.dumps(l)[1:-1] in nb_teacher for l in needles), f"{page}: instructor notebook lacks solutions"
