@@ -23,7 +23,7 @@ def check_mean_curvature(fn):
     off. Returns None if every vertex agrees to 1e-8 x max|H|; otherwise an
     AssertionError names the mesh, vertex, expected and obtained values and
     the likely cause when known (sign flip, factor 2 or 1/2, barycentric or
-    circumcentric areas, integrated instead of pointwise, |H| without sign,
+    circumcentric areas, integrated instead of pointwise, ``|H|`` without sign,
     another vertex normal, boundary vertices).
 
     Parameters

@@ -22,11 +22,20 @@ def built_book():
     """
     if os.environ.get("CURVLIB_REUSE_BOOK") == "1" and (HTML / "index.html").exists():
         return HTML
+    if _BUILD["failure"] is not None:  # pytest retries a failed session fixture for every test: build once
+        pytest.fail(_BUILD["failure"], pytrace=False)
     proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "build_book.py")], cwd=ROOT,
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if proc.returncode:
-        pytest.fail("strict book build failed:\n" + proc.stdout[-20000:], pytrace=False)
+        problems = [l for l in proc.stdout.splitlines()
+                    if ("WARNING" in l or "ERROR" in l or "Error" in l) and "IPKernelApp" not in l]
+        _BUILD["failure"] = ("strict book build failed; the warnings and errors:\n" + "\n".join(problems[:50])
+                             + "\n\nend of the log (full log in _build/build.log):\n" + proc.stdout[-8000:])
+        pytest.fail(_BUILD["failure"], pytrace=False)
     return HTML
+
+
+_BUILD = {"failure": None}
 
 
 def chromium_path():
