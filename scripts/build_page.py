@@ -39,6 +39,9 @@ shutil.copy(root / "book" / "references.bib", work / "book")
 for extra in ("data",):
     if (root / "book" / extra).exists():
         shutil.copytree(root / "book" / extra, work / "book" / extra)
+if (root / "benchmarks" / "results.md").exists():   # included by book/comparison.md
+    (work / "benchmarks").mkdir()
+    shutil.copy(root / "benchmarks" / "results.md", work / "benchmarks")
 if not (root / "_vendor").exists():
     sys.exit("run `make vendor` first")
 os.symlink(root / "_vendor", work / "_vendor")

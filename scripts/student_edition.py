@@ -74,6 +74,9 @@ def student_sources():
     config["sphinx"]["config"]["hide_solutions"] = True
     (src / "_config.yml").write_text(yaml.safe_dump(config, sort_keys=False, allow_unicode=True))
     shutil.copy(ROOT / "_toc.yml", src / "_toc.yml")
+    if (ROOT / "benchmarks" / "results.md").exists():   # included by book/comparison.md
+        (src / "benchmarks").mkdir()
+        shutil.copy(ROOT / "benchmarks" / "results.md", src / "benchmarks")
     if not (src / "_vendor").exists():
         os.symlink(ROOT / "_vendor", src / "_vendor")
     return src, total
