@@ -20,6 +20,7 @@ parts:
       - file: book/tensor-methods
       - file: book/gaussian-curvature
       - file: book/mean-curvature
+      - file: book/comparison
   - caption: Beyond surfaces (§5.8)
     chapters:
       - file: book/generalizations
