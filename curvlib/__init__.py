@@ -43,6 +43,8 @@ from .mean_curvature import MEAN_CURVATURE_METHODS, mean_curvature
 from .orientation_consistent import MisorientedEdges, misoriented_edges, orientation_consistent
 from .oriented_faces import oriented_faces
 from .principal_curvatures_from_hk import PrincipalCurvatures, principal_curvatures_from_hk
+
+# mesh input and output
 from .read_mesh import MESH_FORMATS, read_mesh
 from .write_mesh import write_mesh
 from .as_mesh import as_mesh
