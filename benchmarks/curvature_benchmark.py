@@ -619,24 +619,6 @@ def report(data, path):
     conv = [c for c in ours if min(keeps.get(c, [-np.inf])) >= 1.0]
     data["verdicts"]["curvlib_methods_order_ge_1_on_jitter"] = conv
     w(f"\ncurvlib methods with order >= 1 in k on every jittered surface: {', '.join(conv) or 'none'}.\n")
-    w("## Details per surface and variant (finest resolution; near-bnd = within 2 rings of the boundary)\n")
-    for key in keys:
-        e = acc[key]
-        w(f"### {key} ({e['faces'][-1]} faces)\n")
-        w("| method | H rms | H max | K rms | K max | k rms | k max | near-bnd k rms | order H | order K | order k |")
-        w("| --- |" + " --- |" * 10)
-        for c in data["contenders"]:
-            rows = e["methods"].get(c, [])
-            last = rows[-1] if rows else {"error": "missing"}
-            if "error" in last:
-                w(f"| {c} | failed: {last['error'][:60]} |" + " |" * 9)
-                continue
-            g = lambda q, s: (last.get(q) or {}).get(s)  # noqa: E731
-            o = e["order"].get(c, {})
-            w(f"| {c} | {fmt(g('H_interior', 'rms'))} | {fmt(g('H_interior', 'max'))} | {fmt(g('K_interior', 'rms'))} | "
-              f"{fmt(g('K_interior', 'max'))} | {fmt(g('k_interior', 'rms'))} | {fmt(g('k_interior', 'max'))} | "
-              f"{fmt(g('k_boundary', 'rms'))} | {fmt(o.get('H'), 1)} | {fmt(o.get('K'), 1)} | {fmt(o.get('k'), 1)} |")
-        w("")
     w("## Wall time (seconds, min over repeats; torus grids)\n")
     labels = list(tim)
     names = []
@@ -693,6 +675,25 @@ def report(data, path):
       "several times better than every peer. With noise, the 5-ring quadric of curvlib ties libigl's 5-ring "
       "fit (the same neighbourhood), and curvlib's 4-ring normal cycle is the most accurate on the torus and "
       "the saddles.\n")
+    # the long per-surface tables come last, so that a page can include everything above them
+    w("## Details per surface and variant (finest resolution; near-bnd = within 2 rings of the boundary)\n")
+    for key in keys:
+        e = acc[key]
+        w(f"### {key} ({e['faces'][-1]} faces)\n")
+        w("| method | H rms | H max | K rms | K max | k rms | k max | near-bnd k rms | order H | order K | order k |")
+        w("| --- |" + " --- |" * 10)
+        for c in data["contenders"]:
+            rows = e["methods"].get(c, [])
+            last = rows[-1] if rows else {"error": "missing"}
+            if "error" in last:
+                w(f"| {c} | failed: {last['error'][:60]} |" + " |" * 9)
+                continue
+            g = lambda q, s: (last.get(q) or {}).get(s)  # noqa: E731
+            o = e["order"].get(c, {})
+            w(f"| {c} | {fmt(g('H_interior', 'rms'))} | {fmt(g('H_interior', 'max'))} | {fmt(g('K_interior', 'rms'))} | "
+              f"{fmt(g('K_interior', 'max'))} | {fmt(g('k_interior', 'rms'))} | {fmt(g('k_interior', 'max'))} | "
+              f"{fmt(g('k_boundary', 'rms'))} | {fmt(o.get('H'), 1)} | {fmt(o.get('K'), 1)} | {fmt(o.get('k'), 1)} |")
+        w("")
     with open(path, "w") as fh:
         fh.write("\n".join(L))
 
