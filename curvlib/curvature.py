@@ -4,10 +4,10 @@ import numpy as np
 
 from ._tensor_frames import Curvature
 from .check_mesh import MeshError, check_mesh
-from ._corners import corners
+from ._cotan_kh import cotan_kh
 from .edges import _edge_counts
-from .gaussian_curvature import _gaussian_curvature, gaussian_curvature
-from .mean_curvature import _mean_curvature, mean_curvature
+from .gaussian_curvature import gaussian_curvature
+from .mean_curvature import mean_curvature
 from .vertex_areas import VERTEX_AREA_KINDS
 
 __all__ = ["curvature", "Curvature", "METHODS"]
@@ -19,12 +19,10 @@ METHODS = ("cotan", "dihedral", "taubin", "rusinkiewicz", "quadric", "normal_cyc
 def _from_hk(V, F, method, area="mixed"):
     from .principal_curvatures_from_hk import principal_curvatures_from_hk
 
-    if method == "cotan" and area in VERTEX_AREA_KINDS:
-        # the same as the two public calls below, sharing one corner and edge computation
-        V, F = check_mesh(V, F)
-        c, counts = corners(V, F), _edge_counts(F)
-        H = _mean_curvature(V, F, "cotan", False, area, c, counts)
-        K = _gaussian_curvature(V, F, False, area, c, counts)
+    if method == "cotan" and area in VERTEX_AREA_KINDS and len(F):
+        # the same values as the two public calls below, in one fused pass over the
+        # faces (V, F already checked by curvature())
+        K, H = cotan_kh(V, F, _edge_counts(F), area)
     else:
         H = mean_curvature(V, F, method=method, area=area)
         K = gaussian_curvature(V, F, area=area)

@@ -55,11 +55,24 @@ def corner_areas(V, F, kind="mixed"):
 
 
 def _corner_areas(c, kind):
-    """(3, m) corner areas (corner-major) from precomputed :class:`curvlib._corners.Corners` (kind checked)."""
-    dot = c.dot  # dot[i, f] = |a||b| cos(theta_i)
-    cross2 = c.cross_norm[0]  # 2 * area
+    """(3, m) corner areas (corner-major) from precomputed :class:`curvlib._corners.Corners` (kind checked).
+
+    Processed in blocks of faces, so that the temporaries stay in cache.
+    """
+    m = c.dot.shape[1]
+    C = np.empty((3, m))
+    for s in range(0, m, _BLOCK):
+        e = min(m, s + _BLOCK)
+        C[:, s:e] = _corner_areas_block(c.dot[:, s:e], c.cross_norm[0, s:e], c.a2[:, s:e], kind)
+    return C
+
+
+_BLOCK = 1 << 15
+
+
+def _corner_areas_block(dot, cross2, l_sq, kind):
+    """Corner areas of some faces: ``dot[i]`` = a_i . b_i, ``cross2`` = |a x b|, ``l_sq[i]`` = |a_i|^2 (each (3, k) or (k,))."""
     area = 0.5 * cross2
-    l_sq = c.a2  # |e_{i,i+1}|^2
     scale = np.max(l_sq, axis=0)
     degenerate = cross2 <= _tol.DEGENERATE * scale
     if kind == "barycentric":
@@ -72,8 +85,9 @@ def _corner_areas(c, kind):
         if kind == "mixed":
             obtuse = dot < 0
             any_obtuse = obtuse.any(axis=0)
-            fallback = np.where(obtuse, area / 2.0, area / 4.0)
-            C = np.where(any_obtuse, fallback, C)
+            if any_obtuse.any():
+                fallback = np.where(obtuse, area / 2.0, area / 4.0)
+                C = np.where(any_obtuse, fallback, C)
     if degenerate.any():
         C[:, degenerate] = 0.0
     return C

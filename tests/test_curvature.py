@@ -138,3 +138,52 @@ def test_errors():
         curvlib.curvature(s.V, s.F, "taubin", rings=2)
     with pytest.raises(curvlib.MeshError, match="V must have shape"):
         curvlib.curvature(s.V[:, :2], s.F)
+
+
+def _composable_kh(V, F, area):
+    """``curvature(method="cotan")``'s K and H by the two composable public functions, or the error they raise."""
+    try:
+        return curvlib.gaussian_curvature(V, F, area=area), curvlib.mean_curvature(V, F, area=area)
+    except curvlib.MeshError as err:
+        return err
+
+
+@pytest.mark.parametrize("area", ["mixed", "barycentric", "circumcentric"])
+def test_fused_cotan_path_equals_the_composable_functions(area):
+    """curvature(method="cotan") computes K and H in one fused pass (curvlib._cotan_kh); it must
+    give what gaussian_curvature and mean_curvature give, on regular, irregular, open, degenerate
+    and invalid meshes (the bad-input corpus), errors included.
+
+    Tolerances: H to 1e-12 relative (measured 7e-16); K is a small difference 2 pi - sum(theta)
+    divided by a small area, so the two angle computations (per-face and per-corner cross
+    products) differ by a few ulps of 2 pi in the defect: compared as the integrated defect,
+    absolutely, to 1e-12 rad (measured 1e-15 on these meshes)."""
+    from ._bad_corpus import array_cases
+
+    rng = np.random.default_rng(3)
+    t = curvlib.shapes.torus(n_major=24)
+    meshes = [("torus", t.V, t.F)]
+    s = curvlib.shapes.icosphere(3)
+    meshes.append(("jittered sphere", s.V + 0.02 * rng.normal(size=s.V.shape), s.F))
+    cap = curvlib.shapes.spherical_cap(3)
+    meshes.append(("cap", cap.V, cap.F))
+    meshes += [(c.name, c.V, c.F) for c in array_cases()]
+    compared = raised = 0
+    for name, V, F in meshes:
+        want = _composable_kh(V, F, area)
+        try:
+            got = curvlib.curvature(V, F, "cotan", area=area)
+        except curvlib.MeshError as err:
+            assert isinstance(want, curvlib.MeshError), (name, err)
+            assert str(err) == str(want), name
+            raised += 1
+            continue
+        assert not isinstance(want, curvlib.MeshError), (name, want)
+        K, H = want
+        Vc, Fc = curvlib.check_mesh(V, F)
+        A = curvlib.vertex_areas(Vc, Fc, kind=area)
+        np.testing.assert_allclose(got.H, H, rtol=0, atol=1e-12 * max(np.abs(H).max(), 1e-300), err_msg=name)
+        np.testing.assert_allclose(got.K * A, K * A, rtol=0, atol=1e-12, err_msg=name)
+        assert np.array_equal(got.K == 0, K == 0), name
+        compared += 1
+    assert compared >= 20 and raised >= 5, (compared, raised)
