@@ -1,0 +1,220 @@
+"""Blocked, vectorised kernels of :func:`curvlib.quadric_curvature` (private).
+
+The k-ring neighbourhoods are sparse boolean matrix powers of the
+face-sharing relation ``VF VF^T`` (no separate adjacency, no index sort).
+The fit visits the vertices grouped by neighbourhood size: a block of
+vertices with (nearly) the same count is laid out as a padded ``(K, nb)``
+table of neighbour indices, padded with the vertex itself (a zero offset, so
+the padding adds exact zeros to every sum); the 17 distinct moments of the
+normal equations are fused product-sums over the K axis, and the 5x5 systems
+are factored and solved column-wise (one array per matrix entry). Blocks
+hold about :data:`_BLOCK_PAIRS` (vertex, neighbour) pairs so that the
+temporaries stay in cache.
+"""
+
+import numpy as np
+import scipy.sparse as sp
+
+_BLOCK_PAIRS = 1 << 16   # (vertex, neighbour) pairs per block: temporaries of ~0.5 MB each
+_MIN_BLOCK = 256         # vertices per block at least (bounds the Python overhead per vertex)
+
+# conditioning test on the Jacobi-scaled normal matrix Mn (unit diagonal,
+# so 1 <= lam_max <= trace = 5): a vertex passes iff lam_min > _COND * lam_max.
+_COND = 1e-10
+
+
+def face_sharing(F, n):
+    """(n, n) CSR int32 pattern of ``VF VF^T``: i ~ j iff a face holds both (i ~ i iff i is referenced).
+
+    For a triangle mesh this is the adjacency plus the identity on the
+    referenced vertices. Indices are not sorted (nothing here needs it).
+    """
+    m = len(F)
+    VFt = sp.csr_matrix((np.ones(3 * m, dtype=np.int32), F.ravel(), np.arange(0, 3 * m + 1, 3)), shape=(m, n))
+    S = (VFt.T.tocsr() @ VFt).tocsr()
+    S.data[:] = 1
+    return S
+
+
+def grow(R, step, times):
+    """`R` grown by `times` rings: ``R step^times`` as a pattern (data reset to 1 each product, no overflow)."""
+    for _ in range(times):
+        R = (R @ step).tocsr()
+        R.data[:] = 1
+    return R
+
+
+def _moments(idx, rows, Vc, frames):
+    """The 17 distinct neighbourhood sums of one block (``(17, nb)``), from the padded index table `idx` (K, nb).
+
+    `frames` are the 9 coordinate arrays of (t1, t2, n) / h of the block's
+    vertices; `Vc` the 3 coordinate arrays of all vertices.
+    """
+    K, nb = idx.shape
+    d = []
+    for k in range(3):
+        g = np.take(Vc[k], idx)
+        g -= Vc[k][rows]
+        d.append(g)
+    tmp = np.empty((K, nb))
+    xyz = []
+    for f in range(3):
+        c = np.multiply(d[0], frames[3 * f])
+        np.multiply(d[1], frames[3 * f + 1], out=tmp)
+        c += tmp
+        np.multiply(d[2], frames[3 * f + 2], out=tmp)
+        c += tmp
+        xyz.append(c)
+    x, y, z = xyz
+    x2, xy, y2 = d   # reuse the offset buffers
+    np.multiply(x, x, out=x2)
+    np.multiply(x, y, out=xy)
+    np.multiply(y, y, out=y2)
+    pairs = ((x2, x2), (x2, xy), (x2, y2), (xy, y2), (y2, y2),   # x^4 x^3y x^2y^2 xy^3 y^4
+             (x2, x), (x2, y), (xy, y), (y2, y),               # x^3 x^2y xy^2 y^3
+             (x, x), (x, y), (y, y),                           # x^2 xy y^2
+             (x2, z), (xy, z), (y2, z), (x, z), (y, z))        # x^2z xyz y^2z xz yz
+    out = np.empty((17, nb))
+    for k, (a, b) in enumerate(pairs):
+        np.einsum("kn,kn->n", a, b, out=out[k])
+    return out
+
+
+def _fit(S):
+    """Solve the Jacobi-scaled 5x5 normal equations of one block, column-wise.
+
+    Returns ``(coef, ok, ambiguous, Mn, rn)``: the coefficients (a, b, c, d, e)
+    (5, nb), the vertices that certainly pass the conditioning test, those
+    the cheap bounds cannot decide (their scaled matrix Mn (nb, 5, 5) and
+    right-hand side rn are returned for an exact test), see :func:`fit_block`.
+    """
+    s40, s31, s22, s13, s04, s30, s21, s12, s03, s20, s11, s02 = S[:12]
+    # phi = (x^2, xy, y^2, x, y)
+    M = [[s40, s31, s22, s30, s21],
+         [s31, s22, s13, s21, s12],
+         [s22, s13, s04, s12, s03],
+         [s30, s21, s12, s20, s11],
+         [s21, s12, s03, s11, s02]]
+    r = S[12:]
+    dg = np.sqrt(np.array([M[i][i] for i in range(5)]))
+    dg[dg == 0] = 1.0   # (zero rows: a zero pivot below, rejected)
+    A = [[M[i][j] / dg[i] / dg[j] for j in range(5)] for i in range(5)]
+    b = r / dg
+    # LDL^T without pivoting; pivots d_j >= lam_min (Schur complements of leading blocks)
+    L = [[None] * 5 for _ in range(5)]
+    D = [None] * 5
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        for j in range(5):
+            dj = A[j][j].copy()
+            for k in range(j):
+                dj -= L[j][k] * L[j][k] * D[k]
+            D[j] = dj
+            for i in range(j + 1, 5):
+                lij = A[i][j].copy()
+                for k in range(j):
+                    lij -= L[i][k] * L[j][k] * D[k]
+                lij /= dj
+                L[i][j] = lij
+        Dm = np.array(D)
+        pivots_ok = (Dm > 0.5 * _COND).all(axis=0)   # else lam_min <= min pivot < _COND <= _COND lam_max: fails
+        # trace of Mn^-1 = sum_k |row k of L^-1|^2 / d_k >= 1 / lam_min
+        X = [[None] * 5 for _ in range(5)]
+        tr = 1.0 / D[0]
+        for k in range(1, 5):
+            acc = 1.0
+            for i in range(k):
+                xki = -L[k][i]
+                for j in range(i + 1, k):
+                    xki = xki - L[k][j] * X[j][i]
+                X[k][i] = xki
+                acc = acc + xki * xki
+            tr = tr + acc / D[k]
+        # lam_min >= 1/tr, lam_max <= 5: tr < 1e9 passes; lam_min <= 5/tr, lam_max >= 1: tr > 1e11 fails
+        ok = pivots_ok & (tr < 0.1 / _COND)
+        ambiguous = pivots_ok & ~ok & ~(tr > 10.0 / _COND)
+        # solve L D L^T w = b
+        y = [None] * 5
+        for i in range(5):
+            yi = b[i].copy()
+            for k in range(i):
+                yi -= L[i][k] * y[k]
+            y[i] = yi
+        w = [None] * 5
+        for i in range(4, -1, -1):
+            wi = y[i] / D[i]
+            for k in range(i + 1, 5):
+                wi -= L[k][i] * w[k]
+            w[i] = wi
+        coef = np.array(w) / dg
+    Mn = rn = None
+    if ambiguous.any():
+        Mn = np.array([[A[i][j][ambiguous] for j in range(5)] for i in range(5)]).transpose(2, 0, 1)
+        rn = b[:, ambiguous].T
+    return coef, ok, ambiguous, Mn, rn, dg
+
+
+def fit_block(S):
+    """Coefficients (5, nb) and the validity mask of one block's normal-equation sums `S` (17, nb).
+
+    The exact test of the fit (``lam_min > 1e-10 lam_max`` of the
+    Jacobi-scaled normal matrix) is decided from the LDL^T factorisation
+    (pivots, ``trace(Mn^-1)``) where those bounds decide it; only the rare
+    vertices within a factor 100 of the threshold get an eigenvalue pass.
+    """
+    coef, ok, ambiguous, Mn, rn, dg = _fit(S)
+    if Mn is not None:
+        lam = np.linalg.eigvalsh(Mn)
+        passed = lam[:, 0] > _COND * lam[:, -1]
+        where = np.flatnonzero(ambiguous)
+        ok[where[passed]] = True
+        if passed.any():
+            coef[:, where[passed]] = (np.linalg.solve(Mn[passed], rn[passed][:, :, None])[:, :, 0] / dg[:, where[passed]].T).T
+    return coef, ok
+
+
+def shape_operator(coef, h):
+    """The fitted graph's shape operator ``(s11, s12, s22)`` in the minimally rotated vertex frame, divided by h."""
+    a, b, c, d, e = coef
+    W = np.sqrt(1.0 + d * d + e * e)
+    mx, my, mz = -d / W, -e / W, 1.0 / W
+    # parameter coordinates of the minimally rotated frame (tangent to the graph)
+    j11 = 1.0 - mx * mx / (1.0 + mz)
+    j12 = -mx * my / (1.0 + mz)
+    j22 = 1.0 - my * my / (1.0 + mz)
+    # II = -Hess / W in parameter coordinates, then J^T II J (orthonormal basis)
+    h11, h12, h22 = -2.0 * a / W, -b / W, -2.0 * c / W
+    s11 = j11 * (h11 * j11 + h12 * j12) + j12 * (h12 * j11 + h22 * j12)
+    s12 = j11 * (h11 * j12 + h12 * j22) + j12 * (h12 * j12 + h22 * j22)
+    s22 = j12 * (h11 * j12 + h12 * j22) + j22 * (h12 * j12 + h22 * j22)
+    return s11 / h, s12 / h, s22 / h
+
+
+def fit_all(V, starts, counts, indices, candidates, T1, T2, N, h):
+    """Shape operators ``(3, n)`` and validity of the quadric fits at the `candidates`.
+
+    Row i's neighbourhood (i itself included) is ``indices[starts[i]:starts[i] + counts[i]]``.
+    """
+    n = len(V)
+    Vc = [np.ascontiguousarray(V[:, k]) for k in range(3)]
+    Fc = [np.ascontiguousarray(X[:, k]) / h for X in (T1, T2, N) for k in range(3)]
+    order = candidates[np.argsort(counts[candidates], kind="stable")]
+    csorted = counts[order]
+    out = np.zeros((3, n))
+    valid = np.zeros(n, dtype=bool)
+    i, total = 0, len(order)
+    while i < total:
+        nb = max(_MIN_BLOCK, _BLOCK_PAIRS // int(csorted[i]))
+        j = min(i + nb, total)
+        rows = order[i:j]
+        K = int(csorted[j - 1])
+        c = counts[rows]
+        slot = np.arange(K)[:, None]
+        pos = starts[rows] + np.minimum(slot, c - 1)
+        idx = np.where(slot < c, indices[pos], rows)
+        S = _moments(idx, rows, Vc, [f[rows] for f in Fc])
+        coef, ok = fit_block(S)
+        coef[:, ~ok] = 0.0
+        out[:, rows] = shape_operator(coef, h)
+        valid[rows] = ok
+        i = j
+    return out, valid
