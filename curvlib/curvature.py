@@ -5,7 +5,6 @@ import numpy as np
 from ._tensor_frames import Curvature
 from .check_mesh import MeshError, check_mesh
 from ._cotan_kh import cotan_kh
-from .edges import _edge_counts
 from .gaussian_curvature import gaussian_curvature
 from .mean_curvature import mean_curvature
 from .vertex_areas import VERTEX_AREA_KINDS
@@ -22,7 +21,7 @@ def _from_hk(V, F, method, area="mixed"):
     if method == "cotan" and area in VERTEX_AREA_KINDS and len(F):
         # the same values as the two public calls below, in one fused pass over the
         # faces (V, F already checked by curvature())
-        K, H = cotan_kh(V, F, _edge_counts(F), area)
+        K, H = cotan_kh(V, F, area)
     else:
         H = mean_curvature(V, F, method=method, area=area)
         K = gaussian_curvature(V, F, area=area)

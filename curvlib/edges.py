@@ -75,17 +75,26 @@ def _edge_counts(F):
     data ``1 + 2^32 [tail < head]`` sums to both counts at once.
     """
     n = int(F.max()) + 1
-    tail, head = F[:, [1, 2, 0]].ravel(), F[:, [2, 0, 1]].ravel()
+    # scipy's index type where it fits (spares it a checked conversion), coordinate-major copies
+    FT = np.ascontiguousarray(F.T, dtype=np.int32 if n < 2**31 - 1 else np.int64)
+    tail, head = FT[[1, 2, 0]].ravel(), FT[[2, 0, 1]].ravel()
     fwd = tail < head
-    lo, hi = np.where(fwd, tail, head), np.where(fwd, head, tail)
-    if n < 2**31 - 1:  # scipy's index type: spares it a checked conversion
-        lo, hi = lo.astype(np.int32), hi.astype(np.int32)
-    A = sp.csr_matrix((np.where(fwd, 1 + _FORWARD, 1).astype(np.int64), (lo, hi)), shape=(n, n))
+    lo, hi = np.minimum(tail, head), np.maximum(tail, head)
+    data = fwd.astype(np.int64)
+    data <<= 32
+    data += 1
+    A = sp.csr_matrix((data, (lo, hi)), shape=(n, n))
     A.sum_duplicates()
     E = np.empty((len(A.data), 2), dtype=np.int64)
-    E[:, 0] = np.repeat(np.arange(n), np.diff(A.indptr))
+    E[:, 0] = _csr_rows(A.indptr, len(A.data))
     E[:, 1] = A.indices
     return E, A.data & (_FORWARD - 1), A.data >> 32
+
+
+def _csr_rows(indptr, nnz):
+    """Row of every stored entry of a CSR matrix (``np.repeat(arange, diff(indptr))``, faster)."""
+    starts = np.bincount(indptr[1:-1], minlength=nnz + 1)[:nnz]
+    return np.cumsum(starts, dtype=np.int64)
 
 
 def _stable_order(keys, k):

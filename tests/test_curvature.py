@@ -187,3 +187,25 @@ def test_fused_cotan_path_equals_the_composable_functions(area):
         assert np.array_equal(got.K == 0, K == 0), name
         compared += 1
     assert compared >= 20 and raised >= 5, (compared, raised)
+
+
+@pytest.mark.parametrize("block, threaded, local", [(64, 0, 4), (64, 0, 0), (50, 10**9, 4)])
+def test_fused_cotan_path_blocking_and_threads(monkeypatch, block, threaded, local):
+    """The fused K, H pass splits the faces into blocks, sums a block locally when its vertices
+    span a narrow index range and stores it otherwise, and uses two threads on large meshes:
+    every split gives the composable functions' values (tiny blocks, forced threads, forced
+    storage, faces in random order so that both kinds of block occur)."""
+    from curvlib import _cotan_kh
+
+    monkeypatch.setattr(_cotan_kh, "_BLOCK", block)
+    monkeypatch.setattr(_cotan_kh, "_THREADED", threaded)
+    monkeypatch.setattr(_cotan_kh, "_LOCAL", local)
+    rng = np.random.default_rng(5)
+    t = curvlib.shapes.torus(n_major=20)
+    cap = curvlib.shapes.spherical_cap(3)
+    for V, F in [(t.V, t.F), (t.V, t.F[rng.permutation(len(t.F))]), (cap.V, cap.F)]:
+        K, H = _composable_kh(V, F, "mixed")
+        c = curvlib.curvature(V, F, "cotan")
+        A = curvlib.vertex_areas(V, F)
+        np.testing.assert_allclose(c.H, H, rtol=0, atol=1e-12 * np.abs(H).max())
+        np.testing.assert_allclose(c.K * A, K * A, rtol=0, atol=1e-12)
