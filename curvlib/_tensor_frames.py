@@ -38,17 +38,34 @@ def tangent_frames(N):
 
     Rows of `N` that are zero (no normal) give zero frames.
     """
-    N = np.asarray(N, dtype=np.float64)
-    ax = np.abs(N)
-    # the coordinate axis least aligned with n
-    pick = np.argmin(ax, axis=1)
-    A = np.zeros_like(N)
-    A[np.arange(len(N)), pick] = 1.0
-    T1 = A - np.einsum("ij,ij->i", A, N)[:, None] * N
-    norm = np.linalg.norm(T1, axis=1)
-    ok = np.linalg.norm(N, axis=1) > 0.5
-    T1 = np.where(ok[:, None], T1 / np.where(ok, norm, 1.0)[:, None], 0.0)
-    T2 = np.cross(N, T1)
+    T1, T2 = _tangent_frames_cm(np.ascontiguousarray(np.asarray(N, dtype=np.float64).T))
+    return np.ascontiguousarray(T1.T), np.ascontiguousarray(T2.T)
+
+
+def _tangent_frames_cm(NT):
+    """:func:`tangent_frames` in the coordinate-major layout: (3, n) normals in, (3, n) frames out.
+
+    ``T1`` is the coordinate axis least aligned with n (the first on ties, as
+    ``np.argmin``) minus its normal component, normalised; ``T2 = n x T1``.
+    Column arithmetic on contiguous (n,) arrays (no (n, 3) einsum / cross).
+    """
+    x, y, z = NT
+    ax, ay, az = np.abs(x), np.abs(y), np.abs(z)
+    p0 = (ax <= ay) & (ax <= az)
+    p1 = ~p0 & (ay <= az)
+    p2 = ~(p0 | p1)
+    s = np.where(p0, x, np.where(p1, y, z))  # A . n with A the picked axis
+    T1 = np.empty((3, len(x)))
+    for k, (pk, nk) in enumerate(((p0, x), (p1, y), (p2, z))):
+        np.subtract(pk, s * nk, out=T1[k])
+    norm = np.sqrt(T1[0] * T1[0] + T1[1] * T1[1] + T1[2] * T1[2])
+    ok = np.sqrt(x * x + y * y + z * z) > 0.5
+    T1 /= np.where(ok, norm, 1.0)
+    T1[:, ~ok] = 0.0
+    T2 = np.empty_like(T1)
+    np.subtract(y * T1[2], z * T1[1], out=T2[0])
+    np.subtract(z * T1[0], x * T1[2], out=T2[1])
+    np.subtract(x * T1[1], y * T1[0], out=T2[2])
     return T1, T2
 
 
@@ -60,18 +77,39 @@ def eig_sym2(a, b, c):
     eigenvector of ``lmin`` is ``(-smax, cmax)``. At a multiple eigenvalue
     (``b = 0, a = c``) the eigenvector is ``(1, 0)``.
     """
+    # (cmax, smax) = (cos phi, sin phi), 2 phi = atan2(b, h), by the half-angle
+    # formulas (no trigonometry): the larger of |cos|, |sin| from a square root,
+    # the other from sin 2phi = 2 sin cos, so both are accurate to a few ulps.
+    a, b, c = (np.asarray(x, dtype=np.float64) for x in (a, b, c))
     m = 0.5 * (a + c)
     h = 0.5 * (a - c)
-    r = np.hypot(h, b)
-    phi = 0.5 * np.arctan2(b, h)
-    return m - r, m + r, np.cos(phi), np.sin(phi)
+    with np.errstate(over="ignore", under="ignore"):
+        r = np.sqrt(h * h + b * b)
+    fix = ~((r > 1e-150) & (r < 1e150))  # under/overflow of the squares (and 0, NaN): hypot
+    if fix.any():
+        r[fix] = np.hypot(h[fix], b[fix])
+    pos = h >= 0
+    zero = r == 0
+    sr = np.where(zero, 1.0, r)
+    big = np.sqrt(0.5 * (1.0 + np.abs(h) / sr))         # cos phi if h >= 0, |sin phi| otherwise
+    other = b / (2.0 * sr * big)                         # sin phi if h >= 0, cos phi * sign(b)
+    cs = np.where(pos, big, np.abs(other))
+    sn = np.where(pos, other, np.copysign(big, b))
+    cs = np.where(zero, 1.0, cs)
+    sn = np.where(zero, 0.0, sn)
+    return m - r, m + r, cs, sn
 
 
 def principal_from_tensor(a, b, c, T1, T2):
     """kmin, kmax, dmin, dmax from the curvature tensor ``[[a, b], [b, c]]`` in the frame (T1, T2)."""
     kmin, kmax, cs, sn = eig_sym2(a, b, c)
-    dmax = cs[:, None] * T1 + sn[:, None] * T2
-    dmin = -sn[:, None] * T1 + cs[:, None] * T2
+    T1, T2 = np.asarray(T1, dtype=np.float64), np.asarray(T2, dtype=np.float64)
+    dmax = np.empty(T1.shape)
+    dmin = np.empty(T1.shape)
+    for k in range(3):
+        t1, t2 = T1[:, k], T2[:, k]
+        np.add(cs * t1, sn * t2, out=dmax[:, k])
+        np.subtract(cs * t2, sn * t1, out=dmin[:, k])
     return kmin, kmax, dmin, dmax
 
 

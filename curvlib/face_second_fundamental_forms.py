@@ -4,8 +4,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ._corners import cross3, dot3
-from ._degenerate import degenerate_faces
+from ._rusink_core import _blocks, face_forms_block
 from ._tensor_frames import check_normals
 from .check_mesh import check_mesh
 from .vertex_normals import vertex_normals
@@ -25,53 +24,22 @@ class FaceSecondFundamentalForms(NamedTuple):
 
 
 def _solve_face_forms(V, F, N, typeset=False):
-    """(e, f, g), T, B, nf and the mask of non-degenerate faces, all faces at once."""
-    # coordinate-major (k, edge, face) arrays: 1D gathers, no (m, 3, 3) einsums
+    """(e, f, g), T, B, nf and the mask of non-degenerate faces, all faces at once.
+
+    Computed in blocks of faces by :func:`curvlib._rusink_core.face_forms_block`
+    (coordinate-major 1D gathers, column arithmetic; the typeset variant of
+    errata 5 is explained there).
+    """
     VT, NT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(N.T), np.ascontiguousarray(F.T)
-    Pc = [[VT[k][FT[i]] for i in range(3)] for k in range(3)]
-    Nc = [[NT[k][FT[i]] for i in range(3)] for k in range(3)]
-    # e_i opposite vertex i (errata 6): e0 = v2 - v1, e1 = v0 - v2, e2 = v1 - v0
-    e = np.array([[p[2] - p[1], p[0] - p[2], p[1] - p[0]] for p in Pc])
-    if typeset:
-        # the chapter's equations as typeset (errata 5): second components "(n_a . n_b) . v",
-        # computed as the scalar n_a . n_b (about 1; the ". v" cannot apply to a scalar).
-        # Any reading that loses the difference n_a - n_b behaves the same: least squares
-        # then sees no turning of the normal along B, and a sphere of radius 2 gives
-        # about (0.175, 0.325) instead of (0.5, 0.5) after the vertex averaging.
-        dn_dot = np.stack([sum(Nc[k][a] * Nc[k][b] for k in range(3)) for a, b in ((2, 1), (0, 2), (1, 0))], axis=1)
-    dn = np.array([[q[2] - q[1], q[0] - q[2], q[1] - q[0]] for q in Nc])
-    cr = cross3(e[:, 0], e[:, 1])
-    cn = np.sqrt(dot3(cr, cr))
-    l_sq = dot3(e, e).T
-    ok = ~degenerate_faces(cn, l_sq)
-    nf = cr / np.where(ok, cn, 1.0)
-    T = e[:, 0] / np.sqrt(np.where(l_sq[:, 0] > 0, l_sq[:, 0], 1.0))
-    B = cross3(nf, T)
-    u = dot3(e, T[:, None]).T
-    v = dot3(e, B[:, None]).T
-    rt = dot3(dn, T[:, None]).T
-    rb = dn_dot if typeset else dot3(dn, B[:, None]).T
-    T, B, nf = (np.ascontiguousarray(x.T) for x in (T, B, nf))
-    # normal equations of  [u v 0; 0 u v] (e f g) = (rt, rb)  over the three edges
-    uu, uv, vv = (u * u).sum(1), (u * v).sum(1), (v * v).sum(1)
-    a11, a12, a13 = uu, uv, np.zeros_like(uu)
-    a22, a23, a33 = uu + vv, uv, vv
-    r1 = (u * rt).sum(1)
-    r2 = (v * rt + u * rb).sum(1)
-    r3 = (v * rb).sum(1)
-    # symmetric 3x3 solve by the adjugate (Cramer)
-    c11 = a22 * a33 - a23 * a23
-    c12 = a13 * a23 - a12 * a33
-    c13 = a12 * a23 - a13 * a22
-    c22 = a11 * a33 - a13 * a13
-    c23 = a12 * a13 - a11 * a23
-    c33 = a11 * a22 - a12 * a12
-    det = a11 * c11 + a12 * c12 + a13 * c13
-    ok &= np.abs(det) > 1e-14 * np.maximum(uu + vv, 1e-300) ** 3
-    sdet = np.where(ok, det, 1.0)
-    ef = (c11 * r1 + c12 * r2 + c13 * r3) / sdet
-    ff = (c12 * r1 + c22 * r2 + c23 * r3) / sdet
-    gf = (c13 * r1 + c23 * r2 + c33 * r3) / sdet
+    m = len(F)
+    ef, ff, gf = np.empty(m), np.empty(m), np.empty(m)
+    ok = np.empty(m, dtype=bool)
+    T, B, nf = np.empty((m, 3)), np.empty((m, 3)), np.empty((m, 3))
+    for s in _blocks(m):
+        r = face_forms_block(VT, NT, FT, s, typeset)
+        ef[s], ff[s], gf[s], ok[s] = r["ef"], r["ff"], r["gf"], r["ok"]
+        for k in range(3):
+            T[s, k], B[s, k], nf[s, k] = r["T"][k], r["B"][k], r["nf"][k]
     return ef, ff, gf, T, B, nf, ok
 
 

@@ -3,12 +3,9 @@
 import numpy as np
 
 from ._degenerate import degenerate_faces
-from ._tensor_frames import check_normals, principal_from_tensor, result, rotate_frames, tangent_frames
+from ._rusink_core import _dot, max_normals, rusinkiewicz_tensors
+from ._tensor_frames import _tangent_frames_cm, check_normals, principal_from_tensor, result
 from .check_mesh import MeshError, check_mesh
-from .face_second_fundamental_forms import _solve_face_forms
-from ._corners import corners
-from .vertex_areas import _corner_areas
-from .vertex_normals import _vertex_normals
 
 __all__ = ["rusinkiewicz_curvature"]
 
@@ -118,30 +115,13 @@ def rusinkiewicz_curvature(V, F, *, normals=None, area="mixed", _typeset=False):
         raise MeshError(f"unknown corner area {area!r}; choose one of {', '.join(_AREAS)}")
     V, F = check_mesh(V, F)
     n = len(V)
-    c = corners(V, F)  # shared by the normals and the corner areas
-    N = _vertex_normals(c, F, n, "max") if normals is None else check_normals(normals, n)
-    T1, T2 = tangent_frames(N)
-    e, f, g, T, B, nf, ok = _solve_face_forms(V, F, N, typeset=_typeset)
-    if area == "voronoi":
-        C = _voronoi_corner_areas(V, F)
-    else:
-        C = _corner_areas(c, area).T
-    C = np.where(ok[:, None], C, 0.0)
-    A = np.bincount(F.ravel(), weights=C.ravel(), minlength=n)
-    ka = np.zeros(n)
-    kb = np.zeros(n)
-    kc = np.zeros(n)
-    e_, f_, g_ = np.where(ok, e, 0.0), np.where(ok, f, 0.0), np.where(ok, g, 0.0)
-    for j in range(3):
-        vj = F[:, j]
-        R1, R2 = rotate_frames(T1[vj], T2[vj], N[vj], nf)
-        u1, v1 = np.einsum("ij,ij->i", R1, T), np.einsum("ij,ij->i", R1, B)
-        u2, v2 = np.einsum("ij,ij->i", R2, T), np.einsum("ij,ij->i", R2, B)
-        w = np.where(ok, C[:, j], 0.0)
-        ka += np.bincount(vj, weights=w * (e_ * u1 * u1 + 2 * f_ * u1 * v1 + g_ * v1 * v1), minlength=n)
-        kb += np.bincount(vj, weights=w * (e_ * u1 * u2 + f_ * (u1 * v2 + v1 * u2) + g_ * v1 * v2), minlength=n)
-        kc += np.bincount(vj, weights=w * (e_ * u2 * u2 + 2 * f_ * u2 * v2 + g_ * v2 * v2), minlength=n)
-    valid = (A > 0) & (np.linalg.norm(N, axis=1) > 0.5)
+    # blocked per-face kernels on the transposed (coordinate-major) arrays, see _rusink_core
+    VT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(F.T)
+    NT = max_normals(VT, FT, n) if normals is None else np.ascontiguousarray(check_normals(normals, n).T)
+    T1T, T2T = _tangent_frames_cm(NT)
+    Cvor = _voronoi_corner_areas(V, F) if area == "voronoi" else None
+    ka, kb, kc, A = rusinkiewicz_tensors(VT, FT, NT, T1T, T2T, area, Cvor, typeset=_typeset)
+    valid = (A > 0) & (np.sqrt(_dot(NT, NT)) > 0.5)
     sA = np.where(valid, A, 1.0)
-    kmin, kmax, dmin, dmax = principal_from_tensor(ka / sA, kb / sA, kc / sA, T1, T2)
+    kmin, kmax, dmin, dmax = principal_from_tensor(ka / sA, kb / sA, kc / sA, T1T.T, T2T.T)
     return result(kmin, kmax, dmin, dmax, valid)
