@@ -15,8 +15,9 @@ temporaries stay in cache.
 import numpy as np
 import scipy.sparse as sp
 
-_BLOCK_PAIRS = 1 << 16   # (vertex, neighbour) pairs per block: temporaries of ~0.5 MB each
+_BLOCK_PAIRS = 1 << 15   # (vertex, neighbour) pairs per block: work buffers of ~0.25 MB each
 _MIN_BLOCK = 256         # vertices per block at least (bounds the Python overhead per vertex)
+_FIT_BLOCK = 1 << 13     # vertices per block of the column-wise 5x5 solves
 
 # conditioning test on the Jacobi-scaled normal matrix Mn (unit diagonal,
 # so 1 <= lam_max <= trace = 5): a vertex passes iff lam_min > _COND * lam_max.
@@ -44,29 +45,37 @@ def grow(R, step, times):
     return R
 
 
-def _moments(idx, rows, Vc, frames):
-    """The 17 distinct neighbourhood sums of one block (``(17, nb)``), from the padded index table `idx` (K, nb).
+class _Workspace:
+    """Reused block buffers: fresh (K, nb) temporaries of ~0.25 MB each would be mmap'ed and page-faulted every block."""
 
-    `frames` are the 9 coordinate arrays of (t1, t2, n) / h of the block's
-    vertices; `Vc` the 3 coordinate arrays of all vertices.
+    def __init__(self):
+        self.size = 0
+
+    def get(self, K, nb):
+        """Views ``D, P`` (3, K, nb) float and ``idx, pos`` (K, nb) intp."""
+        sz = K * nb
+        if sz > self.size:
+            self.size = sz
+            self.f = np.empty(6 * sz)
+            self.i = np.empty(2 * sz, dtype=np.intp)
+        return (self.f[:3 * sz].reshape(3, K, nb), self.f[3 * sz:6 * sz].reshape(3, K, nb),
+                self.i[:sz].reshape(K, nb), self.i[sz:2 * sz].reshape(K, nb))
+
+
+def _moments(idx, rows, Vc, frames, out, D, P):
+    """The 17 distinct neighbourhood sums of one block into `out` (17, nb), from the padded index table `idx` (K, nb).
+
+    `frames` (3, 3, nb) are (t1, t2, n) / h of the block's vertices (frame,
+    coordinate); `Vc` the 3 coordinate arrays of all vertices; `D`, `P`
+    (3, K, nb) work buffers.
     """
-    K, nb = idx.shape
-    d = []
-    for k in range(3):
-        g = np.take(Vc[k], idx)
-        g -= Vc[k][rows]
-        d.append(g)
-    tmp = np.empty((K, nb))
-    xyz = []
-    for f in range(3):
-        c = np.multiply(d[0], frames[3 * f])
-        np.multiply(d[1], frames[3 * f + 1], out=tmp)
-        c += tmp
-        np.multiply(d[2], frames[3 * f + 2], out=tmp)
-        c += tmp
-        xyz.append(c)
-    x, y, z = xyz
-    x2, xy, y2 = d   # reuse the offset buffers
+    for k in range(3):   # offsets q - p
+        np.take(Vc[k], idx, out=D[k])
+        D[k] -= Vc[k][rows]
+    for f in range(3):   # local coordinates (x, y, z) / h
+        np.einsum("ckn,cn->kn", D, frames[f], out=P[f])
+    x, y, z = P
+    x2, xy, y2 = D
     np.multiply(x, x, out=x2)
     np.multiply(x, y, out=xy)
     np.multiply(y, y, out=y2)
@@ -74,10 +83,8 @@ def _moments(idx, rows, Vc, frames):
              (x2, x), (x2, y), (xy, y), (y2, y),               # x^3 x^2y xy^2 y^3
              (x, x), (x, y), (y, y),                           # x^2 xy y^2
              (x2, z), (xy, z), (y2, z), (x, z), (y, z))        # x^2z xyz y^2z xz yz
-    out = np.empty((17, nb))
     for k, (a, b) in enumerate(pairs):
         np.einsum("kn,kn->n", a, b, out=out[k])
-    return out
 
 
 def _fit(S):
@@ -98,8 +105,12 @@ def _fit(S):
     r = S[12:]
     dg = np.sqrt(np.array([M[i][i] for i in range(5)]))
     dg[dg == 0] = 1.0   # (zero rows: a zero pivot below, rejected)
-    A = [[M[i][j] / dg[i] / dg[j] for j in range(5)] for i in range(5)]
-    b = r / dg
+    idg = 1.0 / dg
+    A = [[None] * 5 for _ in range(5)]
+    for i in range(5):
+        for j in range(i + 1):
+            A[i][j] = A[j][i] = M[i][j] * (idg[i] * idg[j])
+    b = r * idg
     # LDL^T without pivoting; pivots d_j >= lam_min (Schur complements of leading blocks)
     L = [[None] * 5 for _ in range(5)]
     D = [None] * 5
@@ -193,28 +204,47 @@ def fit_all(V, starts, counts, indices, candidates, T1, T2, N, h):
     """Shape operators ``(3, n)`` and validity of the quadric fits at the `candidates`.
 
     Row i's neighbourhood (i itself included) is ``indices[starts[i]:starts[i] + counts[i]]``.
+    The moments are gathered in blocks of about :data:`_BLOCK_PAIRS` pairs,
+    the 5x5 systems solved in blocks of :data:`_FIT_BLOCK` vertices.
     """
     n = len(V)
     Vc = [np.ascontiguousarray(V[:, k]) for k in range(3)]
-    Fc = [np.ascontiguousarray(X[:, k]) / h for X in (T1, T2, N) for k in range(3)]
     order = candidates[np.argsort(counts[candidates], kind="stable")]
+    Fs = np.empty((3, 3, len(order)))   # (frame, coordinate, vertex), divided by h
+    for f, X in enumerate((T1, T2, N)):
+        for k in range(3):
+            np.divide(np.ascontiguousarray(X[:, k])[order], h, out=Fs[f, k])
     csorted = counts[order]
-    out = np.zeros((3, n))
-    valid = np.zeros(n, dtype=bool)
-    i, total = 0, len(order)
+    ssorted = starts[order]
+    total = len(order)
+    S = np.empty((17, total))
+    ws = _Workspace()
+    i = 0
     while i < total:
         nb = max(_MIN_BLOCK, _BLOCK_PAIRS // int(csorted[i]))
         j = min(i + nb, total)
         rows = order[i:j]
         K = int(csorted[j - 1])
-        c = counts[rows]
+        D, P, idx, pos = ws.get(K, j - i)
         slot = np.arange(K)[:, None]
-        pos = starts[rows] + np.minimum(slot, c - 1)
-        idx = np.where(slot < c, indices[pos], rows)
-        S = _moments(idx, rows, Vc, [f[rows] for f in Fc])
-        coef, ok = fit_block(S)
-        coef[:, ~ok] = 0.0
-        out[:, rows] = shape_operator(coef, h)
-        valid[rows] = ok
+        if csorted[i] == K:   # one size (sorted: the usual case)
+            np.add(slot, ssorted[i:j], out=pos)
+            np.take(indices, pos, out=idx)
+        else:                 # pad with the vertex itself: a zero offset, exact zeros in every sum
+            c = csorted[i:j]
+            np.add(np.minimum(slot, c - 1), ssorted[i:j], out=pos)
+            np.take(indices, pos, out=idx)
+            np.copyto(idx, rows, where=slot >= c)
+        _moments(idx, rows, Vc, Fs[:, :, i:j], S[:, i:j], D, P)
         i = j
+    out = np.zeros((3, n))
+    valid = np.zeros(n, dtype=bool)
+    for i in range(0, total, _FIT_BLOCK):
+        j = min(i + _FIT_BLOCK, total)
+        coef, ok = fit_block(S[:, i:j])
+        coef[:, ~ok] = 0.0
+        rows = order[i:j]
+        for k, sk in enumerate(shape_operator(coef, h)):
+            out[k, rows] = sk
+        valid[rows] = ok
     return out, valid
