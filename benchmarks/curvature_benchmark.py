@@ -134,6 +134,9 @@ def from_k(k1, k2, sign=1.0):
     return {"K": kmin * kmax, "H": 0.5 * (kmin + kmax), "kmin": kmin, "kmax": kmax}
 
 
+FUSED = "curvlib K + H (curvature(method='cotan'), one call)"
+
+
 def curvlib_method(method, **options):
     def run(V, F, ctx):
         c = curvlib.curvature(V, F, method=method, **options)
@@ -419,7 +422,12 @@ def timing(peers, sizes, repeats):
             return val
 
         # the K + H race, interleaved (curvlib, PyVista, curvlib, ...) so that both see the same load
-        race = {"curvlib K + H (gaussian_curvature + mean_curvature)":
+        def fused():
+            c = curvlib.curvature(V, F, method="cotan")
+            return c.K, c.H
+
+        race = {FUSED: fused,
+                "curvlib K + H (gaussian_curvature + mean_curvature)":
                 lambda: (curvlib.gaussian_curvature(V, F), curvlib.mean_curvature(V, F))}
         if "PyVista/VTK curvature" in peers.available:
             race["PyVista curvature() gaussian + mean"] = lambda: peers.pyvista_kh(V, F)
@@ -433,8 +441,9 @@ def timing(peers, sizes, repeats):
         for k, dt in best.items():
             row["times"][k] = dt
             log(f"    {k:40s} {dt:8.3f} s (interleaved, min of {max(reps, 5)})")
-        kh = vals["curvlib K + H (gaussian_curvature + mean_curvature)"]
+        kh = vals[FUSED]
         row["errors"]["curvlib K + H"] = _kh_err(kh, t, scale)
+        composable = vals["curvlib K + H (gaussian_curvature + mean_curvature)"]
         if "PyVista curvature() gaussian + mean" in vals:
             row["errors"]["PyVista K + H"] = _kh_err(vals["PyVista curvature() gaussian + mean"], t, scale)
         for m in curvlib.METHODS:
@@ -447,6 +456,7 @@ def timing(peers, sizes, repeats):
             ig = rec("libigl K (mixed) + H (-M^-1 L V)", lambda: peers.igl_kh(V, F, None, split=True))
             if ig is not None and kh is not None:
                 row["igl_match"] = _igl_match(ig, kh, V, F)
+                row["igl_match_composable"] = _igl_match(ig, composable, V, F)
                 log(f"    curvlib vs libigl mixed-area: {row['igl_match']}")
         if "libigl principal_curvature" in peers.available:
             r1 = 1 if len(F) > 500_000 else reps
@@ -472,28 +482,21 @@ def timing(peers, sizes, repeats):
 
 
 def _stages(V, F, repeats=5):
-    """Where curvlib's K + H time goes (private helpers; each stage is one or two passes over the faces)."""
-    from curvlib._corners import corners
-    from curvlib.angle_defect import _defect
-    from curvlib.cotan_laplacian import _area_gradient, _corner_cotangents
+    """Where the time of curvlib's K + H (``curvature(method="cotan")``, the fused pass) goes (private helpers)."""
+    from curvlib import _cotan_kh
     from curvlib.edges import _edge_counts
-    from curvlib.internal_angles import _internal_angles
-    from curvlib.vertex_areas import _vertex_areas
-    from curvlib.vertex_normals import _vertex_normals
     n = len(V)
-    c = corners(V, F)
-    th = _internal_angles(c)
-    cot, _ = _corner_cotangents(c)
+    Vc, Fc = curvlib.check_mesh(V, F)
+    VT, FT = np.ascontiguousarray(Vc.T), np.ascontiguousarray(Fc.T)
+    S, counts = _cotan_kh._vertex_sums(VT, FT, n, "mixed"), _edge_counts(Fc)
     st = {
         "check_mesh": lambda: curvlib.check_mesh(V, F),
-        "corner vectors, cross and dot products": lambda: corners(V, F),
-        "unique edges (boundary, orientation)": lambda: _edge_counts(F),
-        "angles + defect sums": lambda: _defect(_internal_angles(c).T, F, n),
-        "mixed areas": lambda: _vertex_areas(c, F, n, "mixed"),
-        "Max normals": lambda: _vertex_normals(c, F, n, "max"),
-        "cotangents + area gradient": lambda: _area_gradient(_corner_cotangents(c)[0], c, F, n),
+        "edge topology (boundary, orientation)": lambda: _edge_counts(Fc),
+        "face geometry and vertex sums, one thread": lambda: _cotan_kh._vertex_sums(VT, FT, n, "mixed"),
+        "final per-vertex arithmetic": lambda: _cotan_kh._finish(Fc, FT, "mixed", S, counts),
+        "all of the above but check_mesh, two threads (cotan_kh)": lambda: _cotan_kh.cotan_kh(Vc, Fc),
+        "principal curvatures from H, K": lambda: curvlib.principal_curvatures_from_hk(S[0], S[1]),
     }
-    del th, cot
     return {k: round(best_time(f, repeats)[0], 4) for k, f in st.items()}
 
 
@@ -634,10 +637,15 @@ def report(data, path):
     for lab in labels:
         if "igl_match" in tim[lab]:
             m = tim[lab]["igl_match"]
-            w(f"curvlib against libigl's mixed-area results at {lab}: K {fmt(m['K_rel'])}, mean curvature normal "
+            w(f"curvlib (`curvature(method='cotan')`) against libigl's mixed-area results at {lab}: "
+              f"K {fmt(m['K_rel'])}, mean curvature normal "
               f"vector HN {fmt(m['HN_vector_rel'])}, H = HN.n/2 on the same (Max) normal {fmt(m['H_on_max_normal_rel'])} "
               f"(relative max differences); libigl's signed |HN|/2 differs by {fmt(m['H_vs_signed_norm_rel'])} because "
               "|HN| includes the tangential part of the discrete HN that curvlib's projection on the normal drops.\n")
+            mc = tim[lab].get("igl_match_composable")
+            if mc:
+                w(f"The composable `gaussian_curvature` and `mean_curvature` against libigl at {lab}: "
+                  f"K {fmt(mc['K_rel'])}, H on the Max normal {fmt(mc['H_on_max_normal_rel'])}.\n")
     w("Accuracy at the timing sizes (torus, relative to 1/r):\n")
     w("| what | " + " | ".join(labels) + " |")
     w("| --- |" + " --- |" * len(labels))
@@ -653,8 +661,9 @@ def report(data, path):
     w("")
     for lab in labels:
         if "stages" in tim[lab]:
-            w(f"Where curvlib's K + H time goes at {lab} (seconds, min of 5; K and H each run check_mesh, the "
-              "corner geometry and the edge counts once, H also the normals and the area gradient):\n")
+            w(f"Where the time of curvlib's K + H (`curvature(method='cotan')`, one fused pass) goes at {lab} "
+              "(seconds, min of 5; the two-thread line overlaps the edge topology with the two halves of the face "
+              "geometry):\n")
             w("| stage | s |")
             w("| --- | --- |")
             for k, v in tim[lab]["stages"].items():
@@ -704,11 +713,12 @@ def targets(data):
     big = tim.get("1M")
     if big:
         t = big["times"]
-        ours = t.get("curvlib K + H (gaussian_curvature + mean_curvature)")
+        ours = t.get(FUSED)
         pv = t.get("PyVista curvature() gaussian + mean")
-        v["1M: curvlib K+H s / PyVista K+H s"] = f"{fmt(ours)} / {fmt(pv)} -> {'met' if ours and pv and ours <= pv else 'NOT met'}"
-        cot = t.get("curvlib curvature(method='cotan')")
-        v["1M: curvlib curvature('cotan') (K, H, kmin, kmax in one call, shared geometry) s"] = fmt(cot)
+        v["1M: curvlib K+H s (curvature(method='cotan')) / PyVista K+H s"] = \
+            f"{fmt(ours)} / {fmt(pv)} -> {'met' if ours and pv and ours <= pv else 'NOT met'}"
+        two = t.get("curvlib K + H (gaussian_curvature + mean_curvature)")
+        v["1M: curvlib gaussian_curvature + mean_curvature (two separate calls) s"] = fmt(two)
         m = big.get("igl_match", {})
         v["1M: matches libigl mixed-area K and HN to 1e-10"] = bool(m and m["K_rel"] <= 1e-10 and m["HN_vector_rel"] <= 1e-10)
         slow = {mth: t.get(f"curvlib curvature(method='{mth}')") for mth in curvlib.METHODS[2:]}
@@ -750,6 +760,9 @@ def main():
     # the same neighbourhood as libigl's default (5-ring), for noisy meshes
     contenders["curvlib quadric rings=5"] = curvlib_method("quadric", rings=5)
     contenders["curvlib normal_cycle rings=4"] = curvlib_method("normal_cycle", rings=4)
+    # the chapter's H and K divided by a third of the adjacent area (VTK's dual cell)
+    contenders["curvlib cotan area=barycentric"] = curvlib_method("cotan", area="barycentric")
+    contenders["curvlib dihedral area=barycentric"] = curvlib_method("dihedral", area="barycentric")
     contenders.update(peers.available)
     data = {
         "date": time.strftime("%Y-%m-%d %H:%M"),
