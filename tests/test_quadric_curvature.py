@@ -63,3 +63,106 @@ def test_errors():
     for bad in (0, 1.5, True):
         with pytest.raises(curvlib.MeshError, match="rings must be a positive integer"):
             curvlib.quadric_curvature(s.V, s.F, rings=bad)
+
+
+def _reference_quadric(V, F, rings, N):
+    """Straightforward per-vertex quadric fit (loops; small meshes only): the specification."""
+    n = len(V)
+    nbrs = [set() for _ in range(n)]
+    for f in F:
+        for a in f:
+            nbrs[a].update(int(b) for b in f)
+    def ring(i, k):
+        R = {i} if nbrs[i] else set()
+        for _ in range(k):
+            R = R.union(*[nbrs[j] for j in R]) if R else R
+        return R
+    T1, T2 = curvlib._tensor_frames.tangent_frames(N)
+    P = V[F]
+    h = np.linalg.norm(P - np.roll(P, 1, axis=1), axis=2).mean()
+    out = np.full((n, 2), np.nan)
+    dirs = np.full((n, 2, 3), np.nan)
+    for i in range(n):
+        R = ring(i, rings)
+        if len(R) - 1 < 6:
+            R = ring(i, rings + 3)
+        if len(R) - 1 < 6 or np.linalg.norm(N[i]) < 0.5:
+            continue
+        q = (V[sorted(R)] - V[i]) / h
+        x, y, z = q @ T1[i], q @ T2[i], q @ N[i]
+        Phi = np.c_[x * x, x * y, y * y, x, y]
+        M = Phi.T @ Phi
+        dg = np.sqrt(np.diag(M))
+        dg[dg == 0] = 1.0
+        lam = np.linalg.eigvalsh(M / np.outer(dg, dg))
+        if not lam[0] > 1e-10 * lam[-1]:
+            continue
+        a, b, c, d, e = np.linalg.lstsq(Phi, z, rcond=None)[0]
+        # shape operator I^-1 II of the graph, in the (t1, t2) parameter basis, as a 3D tangent map
+        W = np.sqrt(1 + d * d + e * e)
+        I = np.array([[1 + d * d, d * e], [d * e, 1 + e * e]])
+        II = -np.array([[2 * a, b], [b, 2 * c]]) / W
+        S = np.linalg.solve(I, II) / h
+        # eigenvectors in parameter space -> 3D tangent vectors of the graph (1, 0, d), (0, 1, e)
+        w, U = np.linalg.eig(S)
+        k = np.argsort(w.real)
+        # the graph's principal directions (local coordinates), rotated minimally from the graph's
+        # normal m onto the vertex normal (0, 0, 1), then to world coordinates
+        m = np.array([-d, -e, 1.0]) / W
+        wv = np.cross(m, [0.0, 0.0, 1.0])
+        wx = np.array([[0, -wv[2], wv[1]], [wv[2], 0, -wv[0]], [-wv[1], wv[0], 0]])
+        Rot = np.eye(3) + wx + wx @ wx / (1 + m[2])
+        for j, col in enumerate(k):
+            v = Rot @ np.array([U[0, col].real, U[1, col].real, d * U[0, col].real + e * U[1, col].real])
+            v = np.c_[T1[i], T2[i], N[i]] @ v
+            dirs[i, j] = v / np.linalg.norm(v)
+        out[i] = w.real[k]
+    return out, dirs
+
+
+@pytest.mark.parametrize("rings", [1, 2, 3])
+def test_agrees_with_a_per_vertex_reference(rings):
+    # an irregular, noisy, open mesh with a few tiny neighbourhoods (grid corners at rings=1)
+    rng = np.random.default_rng(3)
+    m = curvlib.shapes.spherical_cap(2)
+    V = m.V + 0.01 * rng.standard_normal(m.V.shape)
+    F = m.F
+    N = curvlib.vertex_normals(V, F, "angle")
+    c = curvlib.quadric_curvature(V, F, rings=rings)
+    ref, dirs = _reference_quadric(V, F, rings, N)
+    assert np.array_equal(np.isnan(c.kmin), np.isnan(ref[:, 0]))
+    ok = ~np.isnan(ref[:, 0])
+    np.testing.assert_allclose(c.kmin[ok], ref[ok, 0], rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(c.kmax[ok], ref[ok, 1], rtol=1e-9, atol=1e-9)
+    sep = ok & (ref[:, 1] - ref[:, 0] > 1e-6)
+    for got, j in ((c.dmin, 0), (c.dmax, 1)):
+        assert np.abs(np.abs(np.einsum("ij,ij->i", got[sep], dirs[sep, j])) - 1).max() < 1e-9
+
+
+def test_conditioning_test_is_the_eigenvalue_test():
+    # the LDL^T-bound test decides exactly like lam_min > 1e-10 lam_max of the
+    # unit-diagonal normal matrix, on fits from well-posed to exactly singular
+    from curvlib import _quadric_fit
+
+    rng = np.random.default_rng(0)
+    S, Mn = [], []
+    for delta in np.r_[np.logspace(-12, 0, 400), 0.0]:
+        x = rng.uniform(-1, 1, 12)
+        y = delta * rng.uniform(-1, 1, 12) + 0.3 * x   # nearly on a line
+        z = rng.uniform(-1, 1, 12)
+        x2, xy, y2 = x * x, x * y, y * y
+        pairs = ((x2, x2), (x2, xy), (x2, y2), (xy, y2), (y2, y2), (x2, x), (x2, y), (xy, y), (y2, y),
+                 (x, x), (x, y), (y, y), (x2, z), (xy, z), (y2, z), (x, z), (y, z))
+        S.append([np.sum(a * b) for a, b in pairs])
+        Phi = np.c_[x2, xy, y2, x, y]
+        M = Phi.T @ Phi
+        dg = np.sqrt(np.diag(M))
+        Mn.append(M / np.outer(dg, dg))
+    S = np.array(S).T
+    lam = np.linalg.eigvalsh(np.array(Mn))
+    expected = lam[:, 0] > 1e-10 * lam[:, -1]
+    coef, ok = _quadric_fit.fit_block(S)
+    assert expected.any() and not expected.all()
+    assert np.array_equal(ok, expected)
+    ambiguous = _quadric_fit._fit(S)[2]
+    assert ambiguous.sum() >= 3   # the eigenvalue fallback was exercised
