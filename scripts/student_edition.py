@@ -1,7 +1,7 @@
 """The student edition: the book with every solution removed, and notebooks to download.
 
     python scripts/student_edition.py book        # build _build/student/html
-    python scripts/student_edition.py notebooks   # write _build/notebooks/{student,instructor}/*.ipynb
+    python scripts/student_edition.py notebooks   # write _build/notebooks/{student,instructor}/book/*.ipynb
 
 The student sources are a copy of the book in _build/student-src/ in which
 every ``{solution}`` block and every gated ``{solution-start}`` ...
@@ -108,12 +108,14 @@ def notebooks():
 
     src, _ = student_sources()
     for edition, folder in (("instructor", ROOT / "book"), ("student", src / "book")):
+        # the layout mirrors the repository's (book/<page>.ipynb), so that the folder can be
+        # published as the branch the Colab launch buttons point at (book/_ext/curvlib_book.py)
         out = ROOT / "_build" / "notebooks" / edition
-        out.mkdir(parents=True, exist_ok=True)
+        (out / "book").mkdir(parents=True, exist_ok=True)
         for page in sorted(folder.glob("*.md")):
             nb = jupytext.read(page)
-            jupytext.write(nb, out / (page.stem + ".ipynb"))
-        print(f"{edition} notebooks: {out}")
+            jupytext.write(nb, out / "book" / (page.stem + ".ipynb"))
+        print(f"{edition} notebooks: {out / 'book'}")
 
 
 if __name__ == "__main__":

@@ -6,6 +6,17 @@
   CDN that they do not need (their buttons are inline SVG); the link is
   removed from every page so that nothing asks for the network.
 
+* Launch buttons (Binder, Colab) need the public address of the
+  repository, which the sources cannot know: they appear when the build is
+  given one, ``CURVLIB_REPOSITORY_URL=https://github.com/OWNER/REPO make book``
+  (branch ``CURVLIB_REPOSITORY_BRANCH``, default ``main``). The pages are
+  MyST markdown, which Colab cannot open, so both buttons point at the
+  page's ``.ipynb``: Binder's at the copy that ``binder/postBuild`` writes
+  beside each page when the Binder image is built, Colab's at the branch
+  ``CURVLIB_NOTEBOOKS_BRANCH`` (default ``notebooks``) where a maintainer
+  publishes the output of ``make notebooks`` (``_build/notebooks/instructor``
+  or ``student``, whose layout mirrors the repository's).
+
 * Thebe (live code through a remote kernel) is not used: the book must work
   offline, and sphinx-thebe adds a configuration script twice per page (a
   JavaScript error) that points at a CDN. Its scripts are dropped from every
@@ -13,6 +24,7 @@
 """
 
 
+import os
 import re
 
 from docutils import nodes
@@ -43,12 +55,49 @@ def _strip_cdn_links(app, doctree, docname):
             node.rawsource = text
 
 
+def _launch_config(app, config):
+    """Turn the launch buttons on when the build is told where the repository is public."""
+    url = os.environ.get("CURVLIB_REPOSITORY_URL", "").strip().rstrip("/")
+    if not url:
+        return
+    options = dict(config.html_theme_options)
+    options.update(
+        repository_url=url,
+        repository_branch=os.environ.get("CURVLIB_REPOSITORY_BRANCH", "main"),
+        path_to_docs="",
+        use_repository_button=True,
+        launch_buttons={"binderhub_url": "https://mybinder.org", "colab_url": "https://colab.research.google.com",
+                        "notebook_interface": "jupyterlab"},
+    )
+    config.html_theme_options = options
+
+
+def _launch_to_ipynb(app, pagename, templatename, context, doctree):
+    """Point the theme's launch links at the page's notebook instead of its MyST source."""
+    page = f"{pagename}.md"
+    branch = app.config.html_theme_options.get("repository_branch", "main")
+    notebooks = os.environ.get("CURVLIB_NOTEBOOKS_BRANCH", "notebooks")
+    for group in context.get("header_buttons", []):
+        if group.get("label") != "launch-buttons":
+            continue
+        for button in group.get("buttons", []):
+            url = button.get("url", "")
+            if not url.endswith(page):
+                continue
+            url = url[: -len(page)] + f"{pagename}.ipynb"
+            if button.get("text") == "Colab":
+                url = url.replace(f"/blob/{branch}/", f"/blob/{notebooks}/", 1)
+            button["url"] = url
+
+
 def _add_shim(app):
     app.add_js_file("curvlib-mathjax2-shim.js", priority=501)
 
 
 def setup(app):
+    app.connect("config-inited", _launch_config)
     app.connect("builder-inited", _add_shim)
+    app.connect("html-page-context", _launch_to_ipynb, priority=600)
     app.connect("doctree-resolved", _strip_cdn_links)
     app.connect("html-page-context", _drop_thebe, priority=900)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

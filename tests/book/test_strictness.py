@@ -44,9 +44,9 @@ DEFECTS = {
 }
 
 
-def _build(tmp_path, extra):
+def _build(tmp_path, extra, env=None):
     book = tmp_path / "book"
-    book.mkdir()
+    book.mkdir(parents=True)
     shutil.copy(ROOT / "_config.yml", tmp_path / "_config.yml")
     shutil.copytree(ROOT / "book" / "_ext", book / "_ext")
     shutil.copytree(ROOT / "book" / "_static", book / "_static")
@@ -57,7 +57,7 @@ def _build(tmp_path, extra):
     (book / "intro.md").write_text(HEADER + extra)
     bindir = pathlib.Path(sys.executable).parent
     proc = subprocess.run([str(bindir / "jupyter-book"), "build", ".", "--builder", "html", "-W", "--keep-going", "--all"],
-                          cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                          cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
     return proc.returncode, proc.stdout
 
 

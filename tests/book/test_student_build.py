@@ -61,8 +61,8 @@ def test_student_html_and_notebooks_have_no_solution_text(built_book, student_bu
     for page, needles in lines.items():
         reader = _text_of_html(built_book / "book" / f"{page}.html")
         student = _text_of_html(html_dir / "book" / f"{page}.html")
-        nb_student = json.dumps(json.loads((nb_dir / "student" / f"{page}.ipynb").read_text()))
-        nb_teacher = json.dumps(json.loads((nb_dir / "instructor" / f"{page}.ipynb").read_text()))
+        nb_student = json.dumps(json.loads((nb_dir / "student" / "book" / f"{page}.ipynb").read_text()))
+        nb_teacher = json.dumps(json.loads((nb_dir / "instructor" / "book" / f"{page}.ipynb").read_text()))
         present = [l for l in needles if l in reader]
         assert present, f"{page}: no solution line found in the reader edition; the search is broken"
         leaked_html = [l for l in needles if l in student]

@@ -1,0 +1,61 @@
+"""Launch buttons: off without a public repository address, Binder and Colab links to the page's notebook with one.
+
+The address is not known to the sources, so it comes from the environment
+(``CURVLIB_REPOSITORY_URL``, see book/_ext/curvlib_book.py). The pages are
+MyST markdown, which Colab cannot open: both links must name the page's
+``.ipynb``, which ``binder/postBuild`` (on Binder) and ``make notebooks``
+(published as the ``notebooks`` branch, for Colab) write at ``book/<page>.ipynb``.
+"""
+
+import os
+import pathlib
+import re
+import shlex
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+from .test_strictness import _build
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+pytestmark = pytest.mark.book
+
+
+def _links(html):
+    return set(re.findall(r'href="(https://(?:mybinder\.org|colab\.research\.google\.com)[^"]*)"', html))
+
+
+def test_launch_buttons(tmp_path):
+    env = dict(os.environ, CURVLIB_REPOSITORY_URL="https://github.com/owner/curvlib")
+    env.pop("CURVLIB_NOTEBOOKS_BRANCH", None)
+    env.pop("CURVLIB_REPOSITORY_BRANCH", None)
+    code, log = _build(tmp_path / "with", "", env)
+    assert code == 0, log[-3000:]
+    links = _links((tmp_path / "with" / "_build" / "html" / "book" / "intro.html").read_text())
+    assert links == {
+        "https://mybinder.org/v2/gh/owner/curvlib/main?urlpath=lab/tree/book/intro.ipynb",
+        "https://colab.research.google.com/github/owner/curvlib/blob/notebooks/book/intro.ipynb",
+    }, links
+    env = {k: v for k, v in os.environ.items() if not k.startswith("CURVLIB_")}
+    code, log = _build(tmp_path / "without", "", env)
+    assert code == 0, log[-3000:]
+    html = (tmp_path / "without" / "_build" / "html" / "book" / "intro.html").read_text()
+    assert not _links(html) and "launch-buttons" not in html
+
+
+def test_binder_postbuild_writes_a_notebook_beside_every_page(tmp_path):
+    """Run the notebook step of binder/postBuild on a copy of the pages."""
+    steps = [line for line in (ROOT / "binder" / "postBuild").read_text().splitlines() if line.startswith("jupytext ")]
+    assert steps == ["jupytext --to ipynb book/*.md"], steps
+    shutil.copytree(ROOT / "book", tmp_path / "book", ignore=shutil.ignore_patterns("_*", "*.bib"))
+    bindir = pathlib.Path(sys.executable).parent
+    env = dict(os.environ, PATH=f"{bindir}{os.pathsep}{os.environ.get('PATH', '')}")
+    subprocess.run(["bash", "-c", steps[0]], cwd=tmp_path, env=env, check=True, capture_output=True)
+    pages = sorted(p.stem for p in (ROOT / "book").glob("*.md"))
+    made = sorted(p.stem for p in (tmp_path / "book").glob("*.ipynb"))
+    assert made == pages and len(pages) >= 15
+    assert "-r ../requirements.txt" in (ROOT / "binder" / "requirements.txt").read_text()
+    assert shlex.split("pip install --no-deps -e .") == \
+        shlex.split(next(l for l in (ROOT / "binder" / "postBuild").read_text().splitlines() if l.startswith("pip ")))
