@@ -2,11 +2,9 @@
 
 import numpy as np
 
-from ._corners import corners
-from ._quadric_fit import face_sharing, fit_all, grow
+from ._quadric_fit import angle_normals, face_sharing, fit_all, grow
 from ._tensor_frames import check_normals, check_rings, principal_from_tensor, result, tangent_frames
 from .check_mesh import MeshError, check_mesh
-from .vertex_normals import _vertex_normals
 
 __all__ = ["quadric_curvature"]
 
@@ -87,10 +85,11 @@ def quadric_curvature(V, F, *, rings=2, normals=None):
     rings = check_rings(rings)
     V, F = check_mesh(V, F)
     n = len(V)
-    cs = corners(V, F)
-    N = _vertex_normals(cs, F, n, "angle") if normals is None else check_normals(normals, n)
+    N, h = angle_normals(V, F, normals is None)   # h: mean edge length (per face side)
+    h = h or 1.0
+    if normals is not None:
+        N = check_normals(normals, n)
     T1, T2 = tangent_frames(N)
-    h = float(np.sqrt(cs.a2).mean()) or 1.0   # mean edge length (per face side)
     step = face_sharing(F, n)
     R = grow(step, step, rings - 1)
     indices = R.indices.astype(np.intp)

@@ -166,3 +166,23 @@ def test_conditioning_test_is_the_eigenvalue_test():
     assert np.array_equal(ok, expected)
     ambiguous = _quadric_fit._fit(S)[2]
     assert ambiguous.sum() >= 3   # the eigenvalue fallback was exercised
+
+
+def test_private_angle_normals_are_vertex_normals():
+    # quadric_curvature's one-cross-product-per-face normals equal vertex_normals(..., "angle")
+    from curvlib._quadric_fit import angle_normals
+
+    s = curvlib.shapes.spherical_cap(3)
+    rng = np.random.default_rng(5)
+    V = np.r_[s.V + 0.01 * rng.standard_normal(s.V.shape), [[3.0, 3, 3], [3, 3, 4], [3, 3, 5]]]
+    k = len(s.V)
+    # an unreferenced vertex (k + 2 is only in a degenerate face), a degenerate (collinear) face,
+    # and a face with its reversed duplicate (cancelling normals at its vertices)
+    F = np.r_[s.F, [[k, k + 1, k + 2]], [[0, 1, k]], [[1, 0, k]]]
+    V[k + 2] = 2 * V[k + 1] - V[k]
+    N, h = angle_normals(V, F)
+    np.testing.assert_allclose(N, curvlib.vertex_normals(V, F, "angle"), rtol=0, atol=1e-14)
+    assert not N[k + 2].any() and not N[k].any()
+    P = V[F]
+    assert h == pytest.approx(np.linalg.norm(P - np.roll(P, 1, axis=1), axis=2).mean(), rel=1e-14)
+    assert angle_normals(V, F, normals=False) == (None, h)
