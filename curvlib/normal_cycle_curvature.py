@@ -2,13 +2,10 @@
 
 import numpy as np
 
-from ._tensor_frames import check_rings, face_star, principal_from_tensor, result, tangent_frames
+from ._ncycle_core import face_normals_and_area_normals, face_tensors, halfedge_twins, star_sums
+from ._rusink_core import _dot
+from ._tensor_frames import _tangent_frames_cm, check_rings, principal_from_tensor, result
 from .check_mesh import check_mesh
-from .dihedral_angles import _dihedral_angles
-from .face_normals import _face_normals
-from .edges import edges
-from ._corners import corners
-from .vertex_normals import _vertex_normals
 
 __all__ = ["normal_cycle_curvature"]
 
@@ -80,30 +77,22 @@ def normal_cycle_curvature(V, F, *, rings=2):
     rings = check_rings(rings)
     V, F = check_mesh(V, F)
     n = len(V)
-    topo = edges(F)
-    E = topo.E
-    d = V[E[:, 1]] - V[E[:, 0]]
-    l = np.linalg.norm(d, axis=1)
-    # beta l ê ê^T = beta d d^T / l
-    c = corners(V, F)  # shared by the dihedral angles, the face areas and the normals
-    s = _dihedral_angles(V, F, topo, _face_normals(c)) / np.where(l > 0, l, 1.0)
-    Te = s[:, None] * np.stack([d[:, 0] * d[:, 0], d[:, 0] * d[:, 1], d[:, 0] * d[:, 2],
-                                d[:, 1] * d[:, 1], d[:, 1] * d[:, 2], d[:, 2] * d[:, 2]], axis=1)
-    Te /= np.maximum(topo.count, 1)[:, None]
-    Tf = Te[topo.face_edge].sum(axis=1)          # (m, 6): each face's share of its edges
-    star = face_star(F, n, rings)
-    Tv = star @ Tf
-    Av = star @ (0.5 * c.cross_norm[0])
-    N = _vertex_normals(c, F, n, "area")
-    valid = (Av > 0) & (np.linalg.norm(N, axis=1) > 0.5)
-    Tv = Tv / np.where(valid, Av, 1.0)[:, None]
-    T1, T2 = tangent_frames(N)
-    i0, i1 = [0, 0, 0, 1, 1, 2], [0, 1, 2, 1, 2, 2]
-    M = np.empty((n, 3, 3))
-    M[:, i0, i1] = Tv
-    M[:, i1, i0] = Tv
-    a = np.einsum("ni,nij,nj->n", T1, M, T1)
-    b = np.einsum("ni,nij,nj->n", T1, M, T2)
-    c = np.einsum("ni,nij,nj->n", T2, M, T2)
-    kmin, kmax, dmin, dmax = principal_from_tensor(c, -b, a, T1, T2)   # tr(T) I - T
+    # blocked per-face kernels on half-edges, see _ncycle_core
+    VT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(F.T)
+    twin, count, lo, hi = halfedge_twins(F, n)
+    nfT, cn0, NT = face_normals_and_area_normals(VT, FT, n)
+    Tf = face_tensors(VT, FT, nfT, cn0, twin, count)   # (m, 7): tensor (6) and area
+    S = star_sums(F, lo, hi, n, rings, Tf)             # (7, n)
+    Av = S[6]
+    valid = (Av > 0) & (np.sqrt(_dot(NT, NT)) > 0.5)
+    Tv = S[:6] / np.where(valid, Av, 1.0)
+    T1, T2 = _tangent_frames_cm(NT)
+    xx, xy, xz, yy, yz, zz = Tv
+    rows = ((xx, xy, xz), (xy, yy, yz), (xz, yz, zz))
+    MT1 = [r[0] * T1[0] + r[1] * T1[1] + r[2] * T1[2] for r in rows]
+    MT2 = [r[0] * T2[0] + r[1] * T2[1] + r[2] * T2[2] for r in rows]
+    a = _dot(T1, MT1)
+    b = _dot(T2, MT1)
+    c = _dot(T2, MT2)
+    kmin, kmax, dmin, dmax = principal_from_tensor(c, -b, a, T1.T, T2.T)   # tr(T) I - T
     return result(kmin, kmax, dmin, dmax, valid)
