@@ -83,20 +83,31 @@ def my_taubin(V, F, *, sign=-1, invert=True, order=True):
     return (kmin, kmax) if order else (kmax, kmin)
 
 
-def my_face_form(V, F, N, *, typeset=False, sign=1):
+def my_face_form(V, F, N, *, typeset=False, sign=1, raw_frame=False, labels="opposite", four=False):
     out = np.zeros((len(F), 2, 2))
     for f, (i0, i1, i2) in enumerate(F):
         p, n = V[[i0, i1, i2]], N[[i0, i1, i2]]
         e = [p[2] - p[1], p[0] - p[2], p[1] - p[0]]
         dn = [n[2] - n[1], n[0] - n[2], n[1] - n[0]]
+        if labels == "from":   # e_i paired with the normal difference of the edge leaving vertex i
+            dn = [n[1] - n[0], n[2] - n[1], n[0] - n[2]]
         nf = np.cross(e[2], -e[1])
         nf /= np.linalg.norm(nf)
         T = e[0] / np.linalg.norm(e[0])
         B = np.cross(nf, T)
+        if raw_frame:   # orthogonal, not orthonormal: T = e0 itself, B of unit length
+            T = e[0]
         rows, rhs = [], []
         for ei, di, (a, b) in zip(e, dn, [(2, 1), (0, 2), (1, 0)]):
             rows += [[ei @ T, ei @ B, 0], [0, ei @ T, ei @ B]]
             rhs += [di @ T, (n[a] @ n[b]) if typeset else di @ B]
+        if four:   # the four entries solved independently, no symmetry: [u v 0 0] . (e f f' g)
+            R4 = []
+            for ei in e:
+                R4 += [[ei @ T, ei @ B, 0, 0], [0, 0, ei @ T, ei @ B]]
+            y = np.linalg.lstsq(np.array(R4), np.array(rhs), rcond=None)[0]
+            out[f] = sign * y.reshape(2, 2)
+            continue
         x = np.linalg.lstsq(np.array(rows), np.array(rhs), rcond=None)[0]
         out[f] = sign * np.array([[x[0], x[1]], [x[1], x[2]]])
     return out
@@ -210,6 +221,8 @@ def _flip(V, F):
     (ex.check_taubin_tensor, lambda V, F: my_taubin(V, F, order=False), "swapped"),
     (ex.check_face_second_fundamental_form, lambda V, F, N: my_face_form(V, F, N, sign=-1), "a sign flip"),
     (ex.check_face_second_fundamental_form, lambda V, F, N: my_face_form(V, F, N, typeset=True), "erratum 5"),
+    (ex.check_face_second_fundamental_form, lambda V, F, N: my_face_form(V, F, N, labels="from"), "erratum 6"),
+    (ex.check_face_second_fundamental_form, lambda V, F, N: my_face_form(V, F, N, raw_frame=True), "erratum 7"),
     (ex.check_implicit_flow_step, lambda V, F, dt: my_flow_step(V, F, dt, explicit=True), "explicit"),
     (ex.check_implicit_flow_step, lambda V, F, dt: my_flow_step(V, F, dt, sign=-1), "the sign of L"),
     (ex.check_implicit_flow_step, lambda V, F, dt: my_flow_step(V, F, 2 * dt), "a factor 2 in the time step"),
@@ -241,3 +254,9 @@ def test_wrong_shape_and_errors_are_reported():
 def test_import_curvlib_does_not_import_the_exercises():
     code = "import sys, curvlib; assert 'curvlib.exercises' not in sys.modules"
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_an_unsymmetric_face_form_is_diagnosed():
+    """Solving the four entries of II independently gives a non-symmetric tensor: erratum 8."""
+    with pytest.raises(AssertionError, match="erratum 8"):
+        ex.check_face_second_fundamental_form(lambda V, F, N: my_face_form(V, F, N, four=True))

@@ -33,8 +33,11 @@ def _form_variant(V, F, N, *, labels="opposite", frame="unit"):
     nf = np.cross(P[:, 1] - P[:, 0], P[:, 2] - P[:, 0])
     nf /= np.linalg.norm(nf, axis=1, keepdims=True)
     e0 = P[:, 2] - P[:, 1]
-    T = e0 / np.linalg.norm(e0, axis=1, keepdims=True) if frame == "unit" else e0
-    return _least_squares_form(e, dn, T, np.cross(nf, T))
+    T = e0 / np.linalg.norm(e0, axis=1, keepdims=True)
+    B = np.cross(nf, T)
+    if frame != "unit":   # T = e0 not normalised, B of unit length: orthogonal, not orthonormal
+        T = e0            # (scaling both by |e0| alike would cancel in the least squares)
+    return _least_squares_form(e, dn, T, B)
 
 
 def check_face_second_fundamental_form(fn):
