@@ -142,10 +142,11 @@ def _moments(idx, rows, Vc, frames, out, D, P):
 def _fit(S):
     """Solve the Jacobi-scaled 5x5 normal equations of one block, column-wise.
 
-    Returns ``(coef, ok, ambiguous, Mn, rn)``: the coefficients (a, b, c, d, e)
-    (5, nb), the vertices that certainly pass the conditioning test, those
-    the cheap bounds cannot decide (their scaled matrix Mn (nb, 5, 5) and
-    right-hand side rn are returned for an exact test), see :func:`fit_block`.
+    Returns ``(coef, ok, ambiguous, Mn, rn, dg)``: the coefficients (a, b, c,
+    d, e) (5, nb), the vertices that certainly pass the conditioning test,
+    those the cheap bounds cannot decide (their scaled matrix Mn (n_amb, 5, 5)
+    and right-hand side rn (n_amb, 5) for an exact test, else None), and the
+    Jacobi scaling dg (5, nb); see :func:`fit_block`.
     """
     s40, s31, s22, s13, s04, s30, s21, s12, s03, s20, s11, s02 = S[:12]
     # phi = (x^2, xy, y^2, x, y)
@@ -165,19 +166,20 @@ def _fit(S):
     b = r * idg
     # LDL^T without pivoting; pivots d_j >= lam_min (Schur complements of leading blocks)
     L = [[None] * 5 for _ in range(5)]
+    LD = [[None] * 5 for _ in range(5)]   # L[i][k] * D[k]
     D = [None] * 5
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         for j in range(5):
             dj = A[j][j].copy()
             for k in range(j):
-                dj -= L[j][k] * L[j][k] * D[k]
+                dj -= L[j][k] * LD[j][k]
             D[j] = dj
             for i in range(j + 1, 5):
                 lij = A[i][j].copy()
                 for k in range(j):
-                    lij -= L[i][k] * L[j][k] * D[k]
-                lij /= dj
-                L[i][j] = lij
+                    lij -= L[i][k] * LD[j][k]
+                LD[i][j] = lij
+                L[i][j] = lij / dj
         Dm = np.array(D)
         pivots_ok = (Dm > 0.5 * _COND).all(axis=0)   # else lam_min <= min pivot < _COND <= _COND lam_max: fails
         # trace of Mn^-1 = sum_k |row k of L^-1|^2 / d_k >= 1 / lam_min
@@ -289,14 +291,15 @@ def fit_all(V, starts, counts, indices, candidates, T1, T2, N, h):
             np.copyto(idx, rows, where=slot >= c)
         _moments(idx, rows, Vc, Fs[:, :, i:j], S[:, i:j], D, P)
         i = j
-    out = np.zeros((3, n))
-    valid = np.zeros(n, dtype=bool)
+    shape = np.empty((3, total))
+    ok = np.empty(total, dtype=bool)
     for i in range(0, total, _FIT_BLOCK):
         j = min(i + _FIT_BLOCK, total)
-        coef, ok = fit_block(S[:, i:j])
-        coef[:, ~ok] = 0.0
-        rows = order[i:j]
-        for k, sk in enumerate(shape_operator(coef, h)):
-            out[k, rows] = sk
-        valid[rows] = ok
+        coef, ok[i:j] = fit_block(S[:, i:j])
+        coef[:, ~ok[i:j]] = 0.0
+        shape[:, i:j] = shape_operator(coef, h)
+    out = np.zeros((3, n))
+    out[:, order] = shape
+    valid = np.zeros(n, dtype=bool)
+    valid[order] = ok
     return out, valid
