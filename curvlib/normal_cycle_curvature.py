@@ -79,9 +79,9 @@ def normal_cycle_curvature(V, F, *, rings=2):
     n = len(V)
     # blocked per-face kernels on half-edges, see _ncycle_core
     VT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(F.T)
-    twin, count, lo, hi = halfedge_twins(F, n)
+    twin, lo, hi = halfedge_twins(FT, n)
     nfT, cn0, NT = face_normals_and_area_normals(VT, FT, n)
-    Tf = face_tensors(VT, FT, nfT, cn0, twin, count)   # (m, 7): tensor (6) and area
+    Tf = face_tensors(VT, FT, nfT, cn0, twin)   # (m, 7): tensor (6) and area
     S = star_sums(F, lo, hi, n, rings, Tf)             # (7, n)
     Av = S[6]
     valid = (Av > 0) & (np.sqrt(_dot(NT, NT)) > 0.5)
