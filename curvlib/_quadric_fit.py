@@ -19,7 +19,7 @@ from . import _tol
 from ._corners import dot3
 
 _BLOCK_PAIRS = 1 << 15   # (vertex, neighbour) pairs per block: work buffers of ~0.25 MB each
-_MIN_BLOCK = 256         # vertices per block at least (bounds the Python overhead per vertex)
+_MIN_BLOCK = 16          # vertices per block at least (huge neighbourhoods: bounded work buffers)
 _FIT_BLOCK = 1 << 13     # vertices per block of the column-wise 5x5 solves
 
 # conditioning test on the Jacobi-scaled normal matrix Mn (unit diagonal,
