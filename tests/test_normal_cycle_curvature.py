@@ -42,3 +42,62 @@ def test_rings():
     c1 = curvlib.normal_cycle_curvature(s.V, s.F, rings=1)
     c3 = curvlib.normal_cycle_curvature(s.V, s.F, rings=3)
     assert np.abs(c1.H - 1).max() < 0.1 and np.abs(c3.H - 1).max() < 0.1
+
+
+# --- the half-edge, blocked implementation (curvlib._ncycle_core) against the edge formulas ---
+
+def _reference_normal_cycle(V, F, rings):
+    """The tensor summed over unique edges with dihedral_angles and the sparse face star."""
+    from curvlib._tensor_frames import face_star, principal_from_tensor, result, tangent_frames
+
+    n = len(V)
+    topo = curvlib.edges(F)
+    d = V[topo.E[:, 1]] - V[topo.E[:, 0]]
+    l = np.linalg.norm(d, axis=1)
+    s = curvlib.dihedral_angles(V, F) / np.where(l > 0, l, 1.0) / np.maximum(topo.count, 1)
+    Te = s[:, None, None] * d[:, :, None] * d[:, None, :]
+    Tf = Te[topo.face_edge].sum(axis=1)
+    star = face_star(F, n, rings)
+    Av = star @ curvlib.face_areas(V, F)
+    M = (star @ Tf.reshape(-1, 9)).reshape(n, 3, 3)
+    N = curvlib.vertex_normals(V, F, weighting="area")
+    valid = (Av > 0) & (np.linalg.norm(N, axis=1) > 0.5)
+    M /= np.where(valid, Av, 1.0)[:, None, None]
+    T1, T2 = tangent_frames(N)
+    a = np.einsum("ni,nij,nj->n", T1, M, T1)
+    b = np.einsum("ni,nij,nj->n", T1, M, T2)
+    c = np.einsum("ni,nij,nj->n", T2, M, T2)
+    return result(*principal_from_tensor(c, -b, a, T1, T2), valid)
+
+
+@pytest.mark.parametrize("rings", [1, 2, 3])
+def test_half_edges_equal_the_edge_formulas(rings):
+    from .test_rusinkiewicz_curvature import _assert_same_curvature, _awkward_meshes
+
+    for name, V, F in _awkward_meshes():
+        c = curvlib.normal_cycle_curvature(V, F, rings=rings)
+        _assert_same_curvature(c, _reference_normal_cycle(V, F, rings))
+
+
+def test_halfedge_twins():
+    from curvlib._ncycle_core import halfedge_twins
+    from curvlib.orientation_consistent import misoriented_edges
+
+    from .test_rusinkiewicz_curvature import _awkward_meshes
+
+    for name, V, F in _awkward_meshes():
+        m = len(F)
+        twin, lo, hi = halfedge_twins(np.ascontiguousarray(F.T), len(V))
+        topo = curvlib.edges(F)
+        np.testing.assert_array_equal(np.c_[lo, hi], topo.E)
+        h = np.arange(3 * m).reshape(3, m)
+        has = twin >= 0
+        assert (twin[has] != h[has]).all()
+        assert (twin.ravel()[twin[has]] == h[has]).all()           # an involution
+        fe = topo.face_edge.T                                       # (3, m), corner-major like h
+        assert (fe.ravel()[twin[has]] == fe[has]).all()             # the same edge
+        # twins exactly on the manifold, consistently oriented edges
+        bad = np.zeros(len(topo.E), bool)
+        bad[misoriented_edges(F).edge] = True
+        expect = (topo.count == 2) & ~bad
+        np.testing.assert_array_equal(has, expect[fe])

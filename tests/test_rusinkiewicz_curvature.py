@@ -72,3 +72,126 @@ def test_errors():
         curvlib.rusinkiewicz_curvature(s.V, s.F, area="cell")
     with pytest.raises(curvlib.MeshError, match=r"normals must have shape \(42, 3\)"):
         curvlib.rusinkiewicz_curvature(s.V, s.F, normals=s.N[:3])
+
+
+# --- the blocked implementation (curvlib._rusink_core) against the plain formulas -------------
+
+def _awkward_meshes():
+    """Open, noisy, non-manifold, misoriented and degenerate meshes, with unreferenced vertices."""
+    rng = np.random.default_rng(3)
+    t = curvlib.shapes.torus(R=1.0, r=0.4, n_major=30, n_minor=12)
+    V = t.V + t.N * rng.normal(size=(len(t.V), 1)) * 0.01
+    yield "noisy torus", V, t.F
+    keep = np.ones(len(t.F), bool)
+    keep[40:90] = False
+    yield "cut torus + unreferenced vertex", np.vstack([V, [[4.0, 4, 4]]]), t.F[keep]
+    F = t.F.copy()
+    F[:6] = F[:6, ::-1]
+    yield "misoriented patch", V, F
+    yield "fin (non-manifold edge)", np.vstack([V, [[3.0, 0, 0]]]), np.vstack([t.F, [[t.F[0, 0], t.F[0, 1], len(V)]]])
+    c = curvlib.shapes.spherical_cap(3)
+    Vc = c.V.copy()
+    Vc[c.F[0, 1]] = Vc[c.F[0, 0]]                      # a zero-length edge: two degenerate faces
+    yield "cap with degenerate faces", Vc, c.F
+
+
+def _reference_rusinkiewicz(V, F, area="mixed"):
+    """The estimator written out on whole arrays (the unblocked formulas of the module's history)."""
+    from curvlib._tensor_frames import principal_from_tensor, result, rotate_frames, tangent_frames
+    from curvlib.face_second_fundamental_forms import face_second_fundamental_forms
+
+    n = len(V)
+    N = curvlib.vertex_normals(V, F, weighting="max")
+    T1, T2 = tangent_frames(N)
+    r = face_second_fundamental_forms(V, F)
+    ok = np.isfinite(r.II).all(axis=(1, 2))
+    e, f, g = (np.where(ok, x, 0.0) for x in (r.II[:, 0, 0], r.II[:, 0, 1], r.II[:, 1, 1]))
+    nf = np.cross(r.T, r.B)
+    C = _voronoi_corner_areas(V, F) if area == "voronoi" else curvlib.corner_areas(V, F, kind=area)
+    C = np.where(ok[:, None], C, 0.0)
+    A = np.bincount(F.ravel(), weights=C.ravel(), minlength=n)
+    k = np.zeros((3, n))
+    for j in range(3):
+        vj = F[:, j]
+        R1, R2 = rotate_frames(T1[vj], T2[vj], N[vj], nf)
+        u1, v1 = np.einsum("ij,ij->i", R1, r.T), np.einsum("ij,ij->i", R1, r.B)
+        u2, v2 = np.einsum("ij,ij->i", R2, r.T), np.einsum("ij,ij->i", R2, r.B)
+        # II(R_a, R_b) for (a, b) = (1, 1), (1, 2), (2, 2)
+        for q, (p, s, pp, ss) in enumerate(((u1, v1, u1, v1), (u1, v1, u2, v2), (u2, v2, u2, v2))):
+            k[q] += np.bincount(vj, weights=C[:, j] * (e * p * pp + f * (p * ss + s * pp) + g * s * ss), minlength=n)
+    valid = (A > 0) & (np.linalg.norm(N, axis=1) > 0.5)
+    sA = np.where(valid, A, 1.0)
+    return result(*principal_from_tensor(k[0] / sA, k[1] / sA, k[2] / sA, T1, T2), valid)
+
+
+def _assert_same_curvature(c, ref, rtol=1e-9):
+    scale = np.nanmax(np.abs(np.r_[ref.kmin, ref.kmax]))
+    for x, y in zip(c[:4], ref[:4]):
+        assert np.array_equal(np.isnan(x), np.isnan(y))
+        np.testing.assert_allclose(x, y, rtol=rtol, atol=rtol * scale * scale)
+    gap = np.abs(ref.kmax - ref.kmin) > 1e-6 * scale
+    for d, dr in zip(c[4:], ref[4:]):
+        assert np.array_equal(np.isnan(d), np.isnan(dr))
+        np.testing.assert_allclose(np.abs(np.einsum("ij,ij->i", d[gap], dr[gap])), 1, atol=1e-8)
+
+
+@pytest.mark.parametrize("area", ["mixed", "barycentric", "voronoi"])
+def test_blocked_equals_plain_formulas(area):
+    for name, V, F in _awkward_meshes():
+        _assert_same_curvature(curvlib.rusinkiewicz_curvature(V, F, area=area), _reference_rusinkiewicz(V, F, area))
+
+
+@pytest.mark.parametrize("block", [1, 7, 64])
+def test_block_size_does_not_matter(monkeypatch, block):
+    from curvlib import _rusink_core
+
+    meshes = list(_awkward_meshes())
+    before = [curvlib.rusinkiewicz_curvature(V, F) for _, V, F in meshes]
+    nc_before = [curvlib.normal_cycle_curvature(V, F) for _, V, F in meshes]
+    monkeypatch.setattr(_rusink_core, "BLOCK", block)
+    for (_, V, F), b, nb in zip(meshes, before, nc_before):
+        for x, y in zip(curvlib.rusinkiewicz_curvature(V, F), b):
+            np.testing.assert_array_equal(x, y)
+        for x, y in zip(curvlib.normal_cycle_curvature(V, F), nb):
+            np.testing.assert_array_equal(x, y)
+
+
+def test_eig_sym2_closed_form():
+    from curvlib._tensor_frames import eig_sym2
+
+    rng = np.random.default_rng(5)
+    a, b, c = rng.normal(size=(3, 2000)) * 10.0 ** rng.uniform(-6, 6, (3, 2000))
+    b[:100] = 0.0
+    a[50:150] = c[50:150]
+    b[200:210], a[200:210] = 1e200, 3e199      # the squares overflow: hypot
+    b[210:220], a[210:220] = 1e-200, c[210:220]
+    lmin, lmax, cs, sn = eig_sym2(a, b, c)
+    M = np.stack([np.stack([a, b], -1), np.stack([b, c], -1)], -2)
+    w = np.linalg.eigvalsh(M)
+    scale = np.abs(a) + np.abs(b) + np.abs(c)
+    assert np.all(np.abs(lmin - w[:, 0]) <= 1e-15 * scale) and np.all(np.abs(lmax - w[:, 1]) <= 1e-15 * scale)
+    np.testing.assert_allclose(cs * cs + sn * sn, 1, atol=1e-15)
+    # (cs, sn) is the eigenvector of lmax: M v = lmax v
+    r = np.stack([a * cs + b * sn - lmax * cs, b * cs + c * sn - lmax * sn], -1)
+    assert np.all(np.abs(r).max(axis=1) <= 1e-14 * scale)
+    umb = (b == 0) & (a == c)
+    assert umb.sum() >= 50 and np.all(cs[umb] == 1) and np.all(sn[umb] == 0)
+
+
+def test_tangent_frames_columns():
+    from curvlib._tensor_frames import tangent_frames
+
+    rng = np.random.default_rng(6)
+    N = rng.normal(size=(500, 3))
+    N /= np.linalg.norm(N, axis=1)[:, None]
+    N[:3] = 0.0
+    N[3:6] = np.eye(3)
+    N[6] = [0.5, 0.5, np.sqrt(0.5)]               # a tie: the first least-aligned axis
+    N[7] = [-0.5, np.sqrt(0.5), 0.5]
+    T1, T2 = tangent_frames(N)
+    assert (T1[:3] == 0).all() and (T2[:3] == 0).all()
+    # T1: the coordinate axis least aligned with n (np.argmin of |n|) minus its normal part
+    A = np.eye(3)[np.argmin(np.abs(N), axis=1)]
+    T = A - np.einsum("ij,ij->i", A, N)[:, None] * N
+    np.testing.assert_allclose(T1[3:], T[3:] / np.linalg.norm(T[3:], axis=1)[:, None], atol=1e-15)
+    np.testing.assert_allclose(np.cross(T1[3:], T2[3:]), N[3:], atol=1e-15)
