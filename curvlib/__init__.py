@@ -56,6 +56,7 @@ from .rusinkiewicz_curvature import rusinkiewicz_curvature
 from .quadric_curvature import quadric_curvature
 from .normal_cycle_curvature import normal_cycle_curvature
 from .corrected_curvature import corrected_curvature
+from .jet_curvature import jet_curvature
 from .curvature import METHODS, Curvature, curvature
 
 # mean curvature flow (§5.5.1)
@@ -78,7 +79,7 @@ __all__ = [
     "MisorientedEdges", "misoriented_edges", "orientation_consistent", "oriented_faces",
     "PrincipalCurvatures", "principal_curvatures_from_hk", "MESH_FORMATS", "read_mesh", "write_mesh", "as_mesh",
     "FaceSecondFundamentalForms", "face_second_fundamental_forms", "taubin_curvature", "rusinkiewicz_curvature",
-    "quadric_curvature", "normal_cycle_curvature", "corrected_curvature", "METHODS", "Curvature", "curvature",
+    "quadric_curvature", "normal_cycle_curvature", "corrected_curvature", "jet_curvature", "METHODS", "Curvature", "curvature",
     "FLOW_SCHEMES", "FLOW_NORMALIZATIONS", "MeanCurvatureFlow", "mean_curvature_flow",
     "heat_geodesic_distance",
 ]

@@ -265,7 +265,7 @@ _SHAPES = {
     "mean_curvature_normal": _PER_VERTEX, "dihedral_angles": _OTHER, "mean_curvature": _PER_VERTEX,
     "face_second_fundamental_forms": _PER_FACE, "taubin_curvature": _PER_VERTEX,
     "rusinkiewicz_curvature": _PER_VERTEX, "quadric_curvature": _PER_VERTEX, "normal_cycle_curvature": _PER_VERTEX,
-    "corrected_curvature": _PER_VERTEX, "edges": _OTHER, "boundary_loops": _OTHER,
+    "corrected_curvature": _PER_VERTEX, "jet_curvature": _PER_VERTEX, "edges": _OTHER, "boundary_loops": _OTHER,
     "misoriented_edges": _OTHER, "orientation_consistent": _OTHER, "oriented_faces": _OTHER,
     "boundary_edge_count": _OTHER, "boundary_vertices": _OTHER,
 }
@@ -276,7 +276,7 @@ _F_ONLY = {"edges", "boundary_loops", "misoriented_edges", "orientation_consiste
 
 #: Estimators whose per-vertex outputs are documented to be NaN where a vertex has no estimate.
 _NAN_WHERE_UNSUPPORTED = {"taubin_curvature", "rusinkiewicz_curvature", "quadric_curvature",
-                          "normal_cycle_curvature", "corrected_curvature"}
+                          "normal_cycle_curvature", "corrected_curvature", "jet_curvature"}
 
 
 def targets():
@@ -401,6 +401,8 @@ def check_result(kind, result, V, F):
             allowed = unsupported_vertices(V, F) | _no_normal(V, F)
             if kind == "quadric_curvature":
                 allowed |= _small_components(V, F, size=8)
+            if kind == "jet_curvature":   # degree 3 (the default): 9 unknowns, 10 neighbours
+                allowed |= _small_components(V, F, size=11)
             if kind == "rusinkiewicz_curvature":
                 allowed |= _all_faces_skipped(V, F)
             rows = bad.reshape(n, -1).any(axis=1)

@@ -12,7 +12,7 @@ from .vertex_areas import VERTEX_AREA_KINDS
 __all__ = ["curvature", "Curvature", "METHODS"]
 
 #: Every method :func:`curvature` knows, cheapest first.
-METHODS = ("cotan", "dihedral", "taubin", "rusinkiewicz", "quadric", "normal_cycle", "corrected")
+METHODS = ("cotan", "dihedral", "taubin", "rusinkiewicz", "quadric", "normal_cycle", "corrected", "jet")
 
 
 def _from_hk(V, F, method, area="mixed"):
@@ -32,6 +32,7 @@ def _from_hk(V, F, method, area="mixed"):
 
 def _dispatch():
     from .corrected_curvature import corrected_curvature
+    from .jet_curvature import jet_curvature
     from .normal_cycle_curvature import normal_cycle_curvature
     from .quadric_curvature import quadric_curvature
     from .rusinkiewicz_curvature import rusinkiewicz_curvature
@@ -45,6 +46,7 @@ def _dispatch():
         "quadric": (quadric_curvature, ("rings", "normals")),
         "normal_cycle": (normal_cycle_curvature, ("rings",)),
         "corrected": (corrected_curvature, ("rings", "normals", "hk")),
+        "jet": (jet_curvature, ("rings", "degree", "normals")),
     }
 
 
@@ -75,6 +77,9 @@ def curvature(V, F, method="rusinkiewicz", **options):
     ``"corrected"``         corrected curvature measures (2020)      ``rings`` (1), ``normals``
                                                                      (Max), ``hk`` ("measures"
                                                                      or "tensor")
+    ``"jet"``               osculating-jet fit (Cazals & Pouget      ``rings`` (2), ``degree`` (3),
+                            2003) over k-rings; degree 2 is          ``normals`` (angle-weighted)
+                            "quadric"
     ======================  =======================================  ===============================
 
     For the tensor methods (all but "cotan" and "dihedral")
@@ -92,8 +97,9 @@ def curvature(V, F, method="rusinkiewicz", **options):
     normal is undefined because the normals of their faces cancel, e.g. two
     faces back to back or a pinch between oppositely oriented parts;
     "rusinkiewicz" also where all faces are slivers too thin for its
-    per-face fit; "quadric" also where the fit is singular, e.g. in
-    components of fewer than 8 vertices). "cotan" and "dihedral" give 0 at unreferenced
+    per-face fit; "quadric" and "jet" also where the fit is singular or
+    has too few points, e.g. in components of fewer than 8 vertices, or 11
+    for "jet" of degree 3). "cotan" and "dihedral" give 0 at unreferenced
     vertices and raise where a vertex's dual cell has zero area (all its
     faces degenerate) or where the faces are inconsistently oriented.
 
@@ -123,7 +129,7 @@ def curvature(V, F, method="rusinkiewicz", **options):
     See Also
     --------
     taubin_curvature, rusinkiewicz_curvature, quadric_curvature,
-    normal_cycle_curvature, corrected_curvature, mean_curvature,
+    normal_cycle_curvature, corrected_curvature, jet_curvature, mean_curvature,
     gaussian_curvature, principal_curvatures_from_hk
 
     Examples

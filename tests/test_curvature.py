@@ -8,7 +8,7 @@ import curvlib
 
 from ._curvature_meshes import check_frames, torus
 
-TENSOR = ("taubin", "rusinkiewicz", "quadric", "normal_cycle", "corrected")
+TENSOR = ("taubin", "rusinkiewicz", "quadric", "normal_cycle", "corrected", "jet")
 
 
 def _rotation(rng):
@@ -26,7 +26,8 @@ def bumpy():
 
 
 def test_methods_complete():
-    assert curvlib.METHODS == ("cotan", "dihedral", "taubin", "rusinkiewicz", "quadric", "normal_cycle", "corrected")
+    assert curvlib.METHODS == ("cotan", "dihedral", "taubin", "rusinkiewicz", "quadric", "normal_cycle", "corrected",
+                               "jet")
     assert set(curvlib.Curvature._fields) == {"K", "H", "kmin", "kmax", "dmin", "dmax"}
 
 

@@ -1,0 +1,227 @@
+"""Blocked, vectorised kernels of :func:`curvlib.jet_curvature` (private).
+
+The layout is that of :mod:`curvlib._quadric_fit` (whose ring and normal
+helpers are reused): vertices sorted by neighbourhood size, blocks of about
+:data:`_BLOCK_PAIRS` (vertex, neighbour) pairs laid out as a padded
+``(K, nb)`` table of neighbour indices, padded with the vertex itself (a
+zero offset: the padding adds exact zeros to every sum, since the jet has no
+constant term). Per block, the local coordinates are divided by each
+vertex's RMS neighbour distance ``s`` (so every moment is of order one), the
+monomials ``u^i v^j`` (``1 <= i + j <= degree``) are formed once, and the
+distinct moments of the normal equations (``sum u^i v^j``,
+``2 <= i + j <= 2 degree``, and ``sum z u^i v^j``) are fused product-sums over
+the K axis. The ``n x n`` systems (n = 5, 9, 14 unknowns) are
+Jacobi-scaled, factored by LDL^T and solved in blocks of :data:`_FIT_BLOCK`
+vertices, one ``(n, nb)`` row of arrays per step.
+"""
+
+import functools
+
+import numpy as np
+
+from ._quadric_fit import shape_operator
+
+_BLOCK_PAIRS = 1 << 15   # (vertex, neighbour) pairs per block of moments
+_MIN_BLOCK = 16          # vertices per block at least (huge neighbourhoods: bounded work buffers)
+_FIT_BLOCK = 1 << 12     # vertices per block of the n x n solves
+
+# conditioning test on the Jacobi-scaled normal matrix Mn (unit diagonal, so
+# 1 <= lam_max <= n): a vertex passes iff lam_min > _COND * lam_max (as the quadric fit).
+_COND = 1e-10
+
+DEGREES = (2, 3, 4)
+
+
+@functools.lru_cache(maxsize=None)
+def layout(degree):
+    """The monomials, moments and index tables of the degree-`degree` jet.
+
+    Returns a dict: ``exps`` the unknowns' exponents ``(i, j)`` (degree 1
+    first: ``u, v, u^2, uv, v^2, u^3, ...``), ``moments`` the distinct
+    exponents of the matrix moments, each as a pair of monomial indices whose
+    product it is, ``M`` the (n, n) table of moment indices of the normal
+    matrix, ``n`` the number of unknowns.
+    """
+    exps = [(d - j, j) for d in range(1, degree + 1) for j in range(d + 1)]
+    where = {e: k for k, e in enumerate(exps)}
+    mom = [(d - j, j) for d in range(2, 2 * degree + 1) for j in range(d + 1)]
+    pairs = []
+    for i, j in mom:
+        d1 = (i + j) // 2
+        i1 = min(i, d1)
+        pairs.append((where[(i1, d1 - i1)], where[(i - i1, j - (d1 - i1))]))
+    mwhere = {e: k for k, e in enumerate(mom)}
+    M = np.array([[mwhere[(a[0] + b[0], a[1] + b[1])] for b in exps] for a in exps])
+    return {"exps": exps, "pairs": pairs, "M": M, "n": len(exps), "nmom": len(mom)}
+
+
+class _Workspace:
+    """Reused block buffers (fresh temporaries would be page-faulted every block)."""
+
+    def __init__(self, nmono):
+        self.size = 0
+        self.nmono = nmono
+
+    def get(self, K, nb):
+        sz = K * nb
+        if sz > self.size:
+            self.size = sz
+            self.f = np.empty((4 + self.nmono) * sz)
+            self.i = np.empty(2 * sz, dtype=np.intp)
+        D = self.f[:3 * sz].reshape(3, K, nb)
+        z = self.f[3 * sz:4 * sz].reshape(K, nb)
+        mono = self.f[4 * sz:(4 + self.nmono) * sz].reshape(self.nmono, K, nb)
+        return D, z, mono, self.i[:sz].reshape(K, nb), self.i[sz:2 * sz].reshape(K, nb)
+
+
+def _moments(idx, rows, npts, Vc, frames, lay, out, scale, D, z, mono):
+    """The distinct sums of one block into `out` (nmom + n, nb) and the vertices' scales into `scale` (nb,).
+
+    `frames` (3, 3, nb) are (t1, t2, n) of the block's vertices (frame,
+    coordinate), `npts` their neighbour counts (the vertex itself excluded).
+    """
+    for k in range(3):   # offsets q - p
+        np.take(Vc[k], idx, out=D[k])
+        D[k] -= Vc[k][rows]
+    r2 = np.einsum("ckn,ckn->n", D, D)
+    s = np.sqrt(r2 / np.maximum(npts, 1))
+    s[~(s > 0)] = 1.0      # all neighbours on p: a zero matrix, rejected by the fit
+    scale[:] = s
+    fs = frames / s          # (3, 3, nb)
+    np.einsum("ckn,cn->kn", D, fs[0], out=mono[0])   # u / s
+    np.einsum("ckn,cn->kn", D, fs[1], out=mono[1])   # v / s
+    np.einsum("ckn,cn->kn", D, fs[2], out=z)         # z / s
+    exps = lay["exps"]
+    for k in range(2, lay["n"]):   # u^i v^j = u^(i-1) v^j * u (or u^0 v^(j-1) * v)
+        i, j = exps[k]
+        prev, f = (exps.index((i - 1, j)), 0) if i else (exps.index((i, j - 1)), 1)
+        np.multiply(mono[prev], mono[f], out=mono[k])
+    for k, (a, b) in enumerate(lay["pairs"]):
+        np.einsum("kn,kn->n", mono[a], mono[b], out=out[k])
+    m = lay["nmom"]
+    for k in range(lay["n"]):
+        np.einsum("kn,kn->n", z, mono[k], out=out[m + k])
+
+
+def _solve(S, lay):
+    """Solve the Jacobi-scaled normal equations of one block (moments `S` (nmom + n, nb)).
+
+    Returns ``(coef5, ok)``: the coefficients of ``u^2, uv, v^2, u, v``
+    (the order of :func:`curvlib._quadric_fit.shape_operator`) (5, nb), and
+    the vertices whose Jacobi-scaled normal matrix has
+    ``lam_min > 1e-10 lam_max``. As in :mod:`curvlib._quadric_fit` that test is
+    decided from the LDL^T factorisation (pivots ``d_j >= lam_min``,
+    ``1 / trace(Mn^-1) <= lam_min <= n / trace(Mn^-1)``, ``1 <= lam_max <= n``);
+    the vertices the bounds leave undecided get an eigenvalue computation.
+    """
+    n = lay["n"]
+    Mi = lay["M"]
+    nb = S.shape[1]
+    diag = S[np.diagonal(Mi)]               # (n, nb): the normal matrix's diagonal
+    dg = np.sqrt(diag)
+    dg[dg == 0] = 1.0                       # (zero rows: a zero pivot below, rejected)
+    idg = 1.0 / dg
+    diag *= idg * idg                       # the scaled diagonal: 1 (to rounding), or 0
+    b = S[lay["nmom"]:] * idg
+    # L holds the scaled matrix's strict lower triangle, overwritten column by column by L of LDL^T
+    L = np.zeros((n, n, nb))
+    for j in range(n - 1):
+        for i in range(j + 1, n):
+            np.multiply(S[Mi[i, j]], idg[i], out=L[i, j])
+            L[i, j] *= idg[j]
+    Dp = np.empty((n, nb))
+    W = np.empty((n, nb))
+    tmp = np.empty((n, nb))
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        Dp[0] = diag[0]
+        for j in range(n):
+            if j:
+                np.multiply(L[j, :j], Dp[:j], out=W[:j])
+                Dp[j] = diag[j] - np.einsum("kn,kn->n", L[j, :j], W[:j])
+            if j < n - 1:
+                c = L[j + 1:, j]
+                for k in range(j):
+                    np.multiply(L[j + 1:, k], W[k], out=tmp[:n - j - 1])
+                    c -= tmp[:n - j - 1]
+                c /= Dp[j]
+        pivots_ok = (Dp > 0.5 * _COND).all(axis=0)
+        # X = L^-1 (unit lower triangular), row by row
+        X = np.zeros((n, n, nb))
+        X[0, 0] = 1.0
+        for k in range(1, n):
+            row = X[k, :k]
+            np.negative(L[k, :k], out=row)
+            for j in range(1, k):
+                np.multiply(L[k, j], X[j, :j], out=tmp[:j])
+                row[:j] -= tmp[:j]
+            X[k, k] = 1.0
+        q = np.einsum("kin,kin->kn", X, X)
+        tr = (q / Dp).sum(axis=0)                                           # trace(Mn^-1)
+        ok = pivots_ok & (tr < 0.5 / (n * _COND))          # lam_min >= 1/tr > 2 n _COND >= _COND lam_max
+        ambiguous = pivots_ok & ~ok & ~(tr > 2.0 * n / _COND)   # else lam_min <= n/tr < _COND/2: fails
+        # w = Mn^-1 b = X^T D^-1 X b; only the first five unknowns are needed
+        y = np.einsum("kin,in->kn", X, b) / Dp
+        w = np.einsum("kin,kn->in", X[:, :5], y)
+        coef = w * idg[:5]
+    if ambiguous.any():
+        where = np.flatnonzero(ambiguous)
+        g = idg[:, where].T                                    # (na, n)
+        Mn = S[:, where][Mi].transpose(2, 0, 1) * g[:, :, None] * g[:, None, :]
+        lam = np.linalg.eigvalsh(Mn)
+        passed = lam[:, 0] > _COND * lam[:, -1]
+        ok[where[passed]] = True
+        if passed.any():
+            sol = np.linalg.solve(Mn[passed], b[:, where[passed]].T[:, :, None])[:, :5, 0]
+            coef[:, where[passed]] = sol.T * idg[:5, where[passed]]
+    # (u, v, u^2, uv, v^2) -> (a, b, c, d, e) of z = a u^2 + b uv + c v^2 + d u + e v
+    return coef[[2, 3, 4, 0, 1]], ok
+
+
+def fit_all(V, starts, counts, indices, candidates, T1, T2, N, degree):
+    """Shape operators ``(3, n)`` and validity of the jet fits at the `candidates`.
+
+    Row i's neighbourhood (i itself included) is ``indices[starts[i]:starts[i] + counts[i]]``.
+    """
+    lay = layout(degree)
+    nv = len(V)
+    Vc = [np.ascontiguousarray(V[:, k]) for k in range(3)]
+    order = candidates[np.argsort(counts[candidates], kind="stable")]
+    Fs = np.empty((3, 3, len(order)))   # (frame, coordinate, vertex)
+    for f, X in enumerate((T1, T2, N)):
+        for k in range(3):
+            Fs[f, k] = np.ascontiguousarray(X[:, k])[order]
+    csorted = counts[order]
+    ssorted = starts[order]
+    total = len(order)
+    S = np.empty((lay["nmom"] + lay["n"], total))
+    scale = np.empty(total)
+    ws = _Workspace(lay["n"])
+    i = 0
+    while i < total:
+        nb = max(_MIN_BLOCK, _BLOCK_PAIRS // int(csorted[i]))
+        j = min(i + nb, total)
+        rows = order[i:j]
+        K = int(csorted[j - 1])
+        D, z, mono, idx, pos = ws.get(K, j - i)
+        slot = np.arange(K)[:, None]
+        if csorted[i] == K:   # one size (sorted: the usual case)
+            np.add(slot, ssorted[i:j], out=pos)
+            np.take(indices, pos, out=idx)
+        else:                 # pad with the vertex itself: a zero offset, exact zeros in every sum
+            c = csorted[i:j]
+            np.add(np.minimum(slot, c - 1), ssorted[i:j], out=pos)
+            np.take(indices, pos, out=idx)
+            np.copyto(idx, rows, where=slot >= c)
+        _moments(idx, rows, csorted[i:j] - 1, Vc, Fs[:, :, i:j], lay, S[:, i:j], scale[i:j], D, z, mono)
+        i = j
+    out = np.zeros((3, nv))
+    valid = np.zeros(nv, dtype=bool)
+    for i in range(0, total, _FIT_BLOCK):
+        j = min(i + _FIT_BLOCK, total)
+        coef, ok = _solve(S[:, i:j], lay)
+        coef[:, ~ok] = 0.0
+        rows = order[i:j]
+        for k, sk in enumerate(shape_operator(coef, scale[i:j])):
+            out[k, rows] = sk
+        valid[rows] = ok
+    return out, valid

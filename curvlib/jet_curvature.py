@@ -1,0 +1,168 @@
+"""Principal curvatures from a least-squares fit of an osculating jet (Cazals & Pouget) over k-rings."""
+
+import numpy as np
+
+from ._jet_fit import DEGREES, fit_all, layout
+from ._quadric_fit import angle_normals, face_sharing, grow
+from ._tensor_frames import check_normals, check_rings, principal_from_tensor, result, tangent_frames
+from .check_mesh import MeshError, check_mesh
+
+__all__ = ["jet_curvature"]
+
+_MAX_EXTRA = 3      # extra rings grown for vertices with too few neighbours (as quadric_curvature)
+
+
+def _check_degree(degree):
+    if isinstance(degree, bool) or not isinstance(degree, (int, np.integer)) or int(degree) not in DEGREES:
+        raise MeshError(f"degree must be one of {', '.join(map(str, DEGREES))} (the jet's order); got {degree!r}")
+    return int(degree)
+
+
+def jet_curvature(V, F, *, rings=2, degree=3, normals=None):
+    """Principal curvatures and directions from a fitted osculating jet (degree 2, 3 or 4).
+
+    At every vertex p with unit normal n and an orthonormal tangent frame
+    (t1, t2), the neighbours q of the `rings`-ring are written in local
+    coordinates ``(u, v, z) = ((q - p).t1, (q - p).t2, (q - p).n)`` and the
+    height function ``z = sum c_ij u^i v^j`` over all monomials with
+    ``1 <= i + j <= degree`` is fitted by least squares (Cazals & Pouget's
+    osculating jet, CGAL's ``Jet_fitting_3``). There is no constant term:
+    the jet passes through p, as in :func:`quadric_curvature` (CGAL fits the
+    constant too). Before the normal equations are formed, u, v and z are
+    divided by the vertex's RMS neighbour distance, so the system is
+    scale-free and of order one; the coefficients are unscaled after the
+    solve. The fitted graph's exact shape operator at the origin,
+    ``I^-1 II`` from its first (``c10, c01``) and second (``2 c20, c11,
+    2 c02``) derivatives, is diagonalised exactly as
+    :func:`quadric_curvature` does (directions lifted to 3D, tangent to n).
+    ``degree=2`` is :func:`quadric_curvature` (the same fit, equal to
+    rounding). The default ``degree=3`` also fits the surface's cubic terms,
+    which otherwise bias a quadric fit by O(h) wherever the neighbourhood is
+    not symmetric about p (irregular or jittered meshes, boundaries); a
+    quadric is then first order, the cubic jet second order.
+
+    Pointwise, curvlib's convention (sphere positive with outward faces),
+    ``kmin <= kmax``; ``K = kmin kmax``, ``H = (kmin + kmax) / 2``.
+    Flipping the faces flips n and so negates and swaps kmin and kmax.
+
+    The fit has ``n = 5, 9, 14`` unknowns for degree 2, 3, 4; a vertex
+    needs at least ``n + 1`` neighbours (quadric's rule: one spare).
+    Neighbourhoods with fewer are grown by 3 rings more (as
+    :func:`quadric_curvature`). A fit is singular when the normal matrix,
+    scaled to a unit diagonal, has ``lam_min <= 1e-10 lam_max``
+    (scale-free; decided as in :func:`quadric_curvature`); a cubic or
+    quartic jet is singular more often than a quadric, e.g. near the
+    boundary of a regular grid, where a 2-ring lies on ``degree + 1``
+    parallel lines. Vertices still short of points or with a singular fit
+    get a second attempt with 3 rings more than their first. Vertices that
+    fail that too (components too small for the fit: fewer than n + 2
+    vertices, 7, 11, 16 for degree 2, 3, 4, e.g. a tetrahedron or an
+    octahedron; rarely larger ones), unreferenced vertices and
+    vertices whose vertex normal is undefined get NaN in every output.
+    The second attempt is the one difference from
+    :func:`quadric_curvature` at ``degree=2``: where the quadric fit is
+    singular, the grown one may not be (a value instead of NaN). Boundary
+    vertices are fitted to the one-sided neighbourhood they have (less
+    accurate, not NaN).
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+        Vertex positions.
+    F : (m, 3) int array
+        Triangles, consistently oriented.
+    rings : int, optional
+        Size of the neighbourhood in rings of edges (default 2).
+    degree : {2, 3, 4}, optional
+        Degree of the fitted jet (default 3).
+    normals : (n, 3) float array, optional
+        Vertex normals for the local frames; default angle-weighted
+        (:func:`vertex_normals`).
+
+    Returns
+    -------
+    Curvature
+        Named tuple ``(K, H, kmin, kmax, dmin, dmax)``, one row per vertex.
+        At umbilics the directions are an arbitrary orthonormal tangent pair.
+
+    Raises
+    ------
+    MeshError
+        For a `rings` that is not a positive integer, a `degree` not in
+        {2, 3, 4}, malformed `normals`, or an invalid mesh
+        (:func:`check_mesh`).
+
+    See Also
+    --------
+    quadric_curvature, curvature
+
+    References
+    ----------
+    .. [1] F. Cazals, M. Pouget, "Estimating differential quantities using
+       polynomial fitting of osculating jets", SGP 2003 (CGAL ``Jet_fitting_3``).
+
+    Examples
+    --------
+    >>> import numpy as np, curvlib
+    >>> s = curvlib.shapes.icosphere(4, radius=2.0)
+    >>> c = curvlib.jet_curvature(s.V, s.F)
+    >>> bool(np.allclose(c.kmin, 0.5, rtol=0.01) and np.allclose(c.kmax, 0.5, rtol=0.01))
+    True
+    >>> q = curvlib.quadric_curvature(s.V, s.F)
+    >>> bool(np.allclose(curvlib.jet_curvature(s.V, s.F, degree=2).kmax, q.kmax, rtol=1e-9))
+    True
+    """
+    rings = check_rings(rings)
+    degree = _check_degree(degree)
+    V, F = check_mesh(V, F)
+    n = len(V)
+    if normals is not None:
+        N = check_normals(normals, n)
+    else:
+        N = angle_normals(V, F)[0]
+    T1, T2 = tangent_frames(N)
+    need = layout(degree)["n"] + 1      # neighbours needed: the unknowns and one spare
+    step = face_sharing(F, n)
+    R = grow(step, step, rings - 1)
+    counts = np.diff(R.indptr)
+    few = np.flatnonzero(counts - 1 < need)     # counts include the vertex itself
+    grown = np.zeros(n, dtype=bool)
+    grown[few] = True
+    parts = [(np.arange(n), R)]
+    if len(few):  # grow the neighbourhoods of the few by _MAX_EXTRA rings
+        parts.append((few, grow(R[few], step, _MAX_EXTRA)))
+    starts, counts, indices = _layout(parts, n)
+    has_normal = np.linalg.norm(N, axis=1) > 0.5
+    candidates = np.flatnonzero((counts - 1 >= need) & has_normal)
+    (s11, s12, s22), valid = fit_all(V, starts, counts, indices, candidates, T1, T2, N, degree)
+    # a second chance for the rest (too few points still, or a singular fit, e.g. near a
+    # boundary of a regular grid, where a 2-ring lies on degree + 1 parallel lines): _MAX_EXTRA
+    # rings more than the first attempt had
+    retry = np.flatnonzero(~valid & has_normal & (counts > 1))
+    if len(retry):
+        again = grow(R[retry], step, _MAX_EXTRA)
+        more = np.flatnonzero(grown[retry])
+        parts = [(retry, again)]
+        if len(more):
+            parts.append((retry[more], grow(again[more], step, _MAX_EXTRA)))
+        starts, counts, indices = _layout(parts, n)
+        cand = retry[counts[retry] - 1 >= need]
+        (r11, r12, r22), rvalid = fit_all(V, starts, counts, indices, cand, T1, T2, N, degree)
+        won = cand[rvalid[cand]]
+        s11[won], s12[won], s22[won] = r11[won], r12[won], r22[won]
+        valid[won] = True
+    kmin, kmax, dmin, dmax = principal_from_tensor(s11, s12, s22, T1, T2)
+    return result(kmin, kmax, dmin, dmax, valid)
+
+
+def _layout(parts, n):
+    """``(starts, counts, indices)`` of the neighbourhoods: row ``rows[i]`` is row i of the CSR pattern (later parts win)."""
+    starts = np.zeros(n, dtype=np.intp)
+    counts = np.zeros(n, dtype=np.intp)
+    chunks, offset = [], 0
+    for rows, P in parts:
+        starts[rows] = offset + P.indptr[:-1]
+        counts[rows] = np.diff(P.indptr)
+        chunks.append(P.indices.astype(np.intp))
+        offset += len(P.indices)
+    return starts, counts, np.concatenate(chunks)
