@@ -1,6 +1,6 @@
 """Blocked, vectorised kernels of :func:`curvlib.quadric_curvature` (private).
 
-The k-ring neighbourhoods are sparse boolean matrix powers of the
+The k-ring neighbourhoods are powers (as 0/1 patterns) of the sparse
 face-sharing relation ``VF VF^T`` (no separate adjacency, no index sort).
 The fit visits the vertices grouped by neighbourhood size: a block of
 vertices with (nearly) the same count is laid out as a padded ``(K, nb)``
@@ -9,14 +9,15 @@ the padding adds exact zeros to every sum); the 17 distinct moments of the
 normal equations are fused product-sums over the K axis, and the 5x5 systems
 are factored and solved column-wise (one array per matrix entry). Blocks
 hold about :data:`_BLOCK_PAIRS` (vertex, neighbour) pairs so that the
-temporaries stay in cache.
+reused work buffers stay in cache. The conditioning test of each fit is
+decided from its LDL^T factorisation where bounds suffice (see
+:func:`fit_block`).
 """
 
 import numpy as np
 import scipy.sparse as sp
 
 from . import _tol
-from ._corners import dot3
 
 _BLOCK_PAIRS = 1 << 15   # (vertex, neighbour) pairs per block: work buffers of ~0.25 MB each
 _MIN_BLOCK = 16          # vertices per block at least (huge neighbourhoods: bounded work buffers)
@@ -25,6 +26,14 @@ _FIT_BLOCK = 1 << 13     # vertices per block of the column-wise 5x5 solves
 # conditioning test on the Jacobi-scaled normal matrix Mn (unit diagonal,
 # so 1 <= lam_max <= trace = 5): a vertex passes iff lam_min > _COND * lam_max.
 _COND = 1e-10
+
+
+def dot3(a, b):
+    """Dot product over the first axis (coordinates first), as :func:`curvlib._corners.dot3`."""
+    out = a[0] * b[0]
+    out += a[1] * b[1]
+    out += a[2] * b[2]
+    return out
 
 
 def angle_normals(V, F, normals=True):
@@ -122,7 +131,7 @@ def _moments(idx, rows, Vc, frames, out, D, P):
     (3, K, nb) work buffers.
     """
     for k in range(3):   # offsets q - p
-        np.take(Vc[k], idx, out=D[k])
+        np.take(Vc[k], idx, out=D[k], mode="clip")   # (valid indices; 'raise' would buffer out)
         D[k] -= Vc[k][rows]
     for f in range(3):   # local coordinates (x, y, z) / h
         np.einsum("ckn,cn->kn", D, frames[f], out=P[f])
@@ -283,11 +292,11 @@ def fit_all(V, starts, counts, indices, candidates, T1, T2, N, h):
         slot = np.arange(K)[:, None]
         if csorted[i] == K:   # one size (sorted: the usual case)
             np.add(slot, ssorted[i:j], out=pos)
-            np.take(indices, pos, out=idx)
+            np.take(indices, pos, out=idx, mode="clip")
         else:                 # pad with the vertex itself: a zero offset, exact zeros in every sum
             c = csorted[i:j]
             np.add(np.minimum(slot, c - 1), ssorted[i:j], out=pos)
-            np.take(indices, pos, out=idx)
+            np.take(indices, pos, out=idx, mode="clip")
             np.copyto(idx, rows, where=slot >= c)
         _moments(idx, rows, Vc, Fs[:, :, i:j], S[:, i:j], D, P)
         i = j
