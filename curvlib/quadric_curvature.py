@@ -20,9 +20,9 @@ def quadric_curvature(V, F, *, rings=2, normals=None):
     has only ~6 points for 5 unknowns) are written in local coordinates
     ``(x, y, z) = ((q - p).t1, (q - p).t2, (q - p).n)`` and
     ``z = a x^2 + b x y + c y^2 + d x + e y`` is fitted by least squares
-    (normal equations, formed and solved for blocks of vertices with
-    neighbourhoods of similar size at once). The fitted graph's exact shape operator at
-    the origin, ``I^-1 II`` with ``I = [[1 + d^2, d e], [d e, 1 + e^2]]`` and
+    (normal equations, formed and solved at once for blocks of vertices
+    with neighbourhoods of similar size). The fitted graph's exact shape
+    operator at the origin, ``I^-1 II`` with ``I = [[1 + d^2, d e], [d e, 1 + e^2]]`` and
     (curvlib's sign, +dn) ``II = -[[2a, b], [b, 2c]] / sqrt(1 + d^2 + e^2)``,
     is diagonalised in an orthonormal basis of the graph's tangent plane
     (not libigl's approximate symmetrisation); that basis is the vertex
@@ -41,8 +41,8 @@ def quadric_curvature(V, F, *, rings=2, normals=None):
     diagonal, has ``lam_min <= 1e-10 lam_max`` (scale-free). The test is
     decided from its LDL^T factorisation (pivots bound lam_min from above,
     ``1 / trace(M^-1)`` from below, ``1 <= lam_max <= 5``); only the rare
-    vertices within a factor of 100 of the threshold get an eigenvalue
-    computation. Boundary vertices are fitted to the one-sided
+    vertices these bounds leave undecided (lam_min within about a factor
+    of 50 of the threshold) get an eigenvalue computation. Boundary vertices are fitted to the one-sided
     neighbourhood they have (less accurate, not NaN). Degenerate faces do
     no harm (only the vertex positions enter the fit).
 
