@@ -233,7 +233,8 @@ def fit_block(S):
     The exact test of the fit (``lam_min > 1e-10 lam_max`` of the
     Jacobi-scaled normal matrix) is decided from the LDL^T factorisation
     (pivots, ``trace(Mn^-1)``) where those bounds decide it; only the rare
-    vertices within a factor 100 of the threshold get an eigenvalue pass.
+    vertices these bounds leave undecided (``1e9 <= trace(Mn^-1) <= 1e11``)
+    get an eigenvalue pass (and, if they pass, an LU solve).
     """
     coef, ok, ambiguous, Mn, rn, dg = _fit(S)
     if Mn is not None:

@@ -145,7 +145,7 @@ def test_conditioning_test_is_the_eigenvalue_test():
     from curvlib import _quadric_fit
 
     rng = np.random.default_rng(0)
-    S, Mn = [], []
+    S, Mn, Mr, dgs = [], [], [], []
     for delta in np.r_[np.logspace(-12, 0, 400), 0.0]:
         x = rng.uniform(-1, 1, 12)
         y = delta * rng.uniform(-1, 1, 12) + 0.3 * x   # nearly on a line
@@ -158,6 +158,8 @@ def test_conditioning_test_is_the_eigenvalue_test():
         M = Phi.T @ Phi
         dg = np.sqrt(np.diag(M))
         Mn.append(M / np.outer(dg, dg))
+        Mr.append(Phi.T @ z / dg)
+        dgs.append(dg)
     S = np.array(S).T
     lam = np.linalg.eigvalsh(np.array(Mn))
     expected = lam[:, 0] > 1e-10 * lam[:, -1]
@@ -165,7 +167,11 @@ def test_conditioning_test_is_the_eigenvalue_test():
     assert expected.any() and not expected.all()
     assert np.array_equal(ok, expected)
     ambiguous = _quadric_fit._fit(S)[2]
-    assert ambiguous.sum() >= 3   # the eigenvalue fallback was exercised
+    assert ambiguous.sum() >= 3 and (ambiguous & expected).any()   # the eigenvalue fallback was exercised
+    # the accepted fits solve their (scaled) normal equations, backward stably
+    for i in np.flatnonzero(ok):
+        M, r = np.array(Mn[i]), Mr[i]
+        assert np.linalg.norm(M @ (coef[:, i] * dgs[i]) - r) <= 1e-12 * np.linalg.norm(M, 2) * np.linalg.norm(coef[:, i] * dgs[i])
 
 
 def test_private_angle_normals_are_vertex_normals():
