@@ -56,24 +56,26 @@ def max_normals(VT, FT, n):
     """``vertex_normals(V, F, "max")`` (unit rows, zero where undefined) as a (3, n) array.
 
     `VT` (3, n) float64 and `FT` (3, m) int64 are the transposed, contiguous
-    vertices and faces. Max's weight of corner i is the face's corner cross
-    product over the squared lengths of the two edges at i.
+    vertices and faces. Max's weight of corner i is the face's cross product
+    (one per face: ``(v1 - v0) x (v2 - v0)``, equal at the three corners up
+    to rounding) over the squared lengths of the two edges at i.
     """
     m = FT.shape[1]
     W = np.empty((4, 3, m))  # x, y, z, |.| of every corner's weighted normal, corner-major
     for s in _blocks(m):
         e = _edges(VT, FT, s)
         l2 = [_dot(x, x) for x in e]                     # |e0|^2, |e1|^2, |e2|^2
-        c = [_cross(e[(i + 1) % 3], e[(i + 2) % 3]) for i in range(3)]  # corner i
-        cn0 = np.sqrt(_dot(c[0], c[0]))
-        ok = ~(cn0 <= _tol.DEGENERATE * np.maximum(np.maximum(l2[0], l2[1]), l2[2]))
+        c = _cross(e[1], e[2])                           # corner 0: (v1 - v0) x (v2 - v0)
+        cn = np.sqrt(_dot(c, c))
+        ok = ~(cn <= _tol.DEGENERATE * np.maximum(np.maximum(l2[0], l2[1]), l2[2]))
+        c = [np.where(ok, x, 0.0) for x in c]
+        cn = np.where(ok, cn, 0.0)
         for i in range(3):
-            # |a_i|^2 |b_i|^2 = |e_{i+2}|^2 |e_{i+1}|^2
+            # |a_i|^2 |b_i|^2 = |e_{i+2}|^2 |e_{i+1}|^2 (1 on degenerate faces, whose c is 0)
             d = np.where(ok, l2[(i + 2) % 3] * l2[(i + 1) % 3], 1.0)
-            w = [np.where(ok, c[i][k] / d, 0.0) for k in range(3)]
             for k in range(3):
-                W[k, i, s] = w[k]
-            W[3, i, s] = np.sqrt(_dot(w, w))
+                np.divide(c[k], d, out=W[k, i, s])
+            np.divide(cn, d, out=W[3, i, s])
     f = FT.ravel()
     N = np.empty((3, n))
     for k in range(3):

@@ -142,11 +142,17 @@ def rotate_frames(T1, T2, N_old, N_new):
 
 def adjacency(F, n):
     """Symmetric (n, n) CSR vertex adjacency (1 on edges, 0 on the diagonal), int8."""
-    i = np.concatenate([F[:, 0], F[:, 1], F[:, 2]])
-    j = np.concatenate([F[:, 1], F[:, 2], F[:, 0]])
+    it = _index_dtype(F, n)
+    i = np.concatenate([F[:, 0], F[:, 1], F[:, 2]]).astype(it)
+    j = np.concatenate([F[:, 1], F[:, 2], F[:, 0]]).astype(it)
     A = sp.csr_matrix((np.ones(2 * len(i), dtype=np.int8), (np.concatenate([i, j]), np.concatenate([j, i]))), shape=(n, n))
     A.data[:] = 1
     return A
+
+
+def _index_dtype(F, n):
+    """int32 when every vertex and corner index fits (scipy's own index type: no conversions)."""
+    return np.int32 if max(n, 3 * len(F)) < 2**31 - 1 else np.int64
 
 
 def ring_matrix(F, n, rings):
@@ -168,7 +174,12 @@ def face_star(F, n, rings):
     ``rings=1`` is the one-ring star (the faces incident to i).
     """
     m = len(F)
-    VF = sp.csr_matrix((np.ones(3 * m, dtype=np.int8), (F.ravel(), np.repeat(np.arange(m), 3))), shape=(n, m))
+    it = _index_dtype(F, n)
+    # the (m, n) face-vertex matrix is CSR as it stands; its transpose is a counting sort
+    FV = sp.csr_matrix((np.ones(3 * m, dtype=np.int8), np.asarray(F).ravel().astype(it), np.arange(0, 3 * m + 1, 3, dtype=it)),
+                       shape=(m, n))
+    VF = FV.T.tocsr()
+    VF.sum_duplicates()
     if rings > 1:
         VF = (ring_matrix(F, n, rings - 1) @ VF).tocsr()
     VF.data[:] = 1
