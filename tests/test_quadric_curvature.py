@@ -192,3 +192,19 @@ def test_private_angle_normals_are_vertex_normals():
     P = V[F]
     assert h == pytest.approx(np.linalg.norm(P - np.roll(P, 1, axis=1), axis=2).mean(), rel=1e-14)
     assert angle_normals(V, F, normals=False) == (None, h)
+
+
+def test_high_valence_vertex():
+    # a disk around a vertex of valence 255: 8-bit path counts of the ring products would
+    # wrap to 0 there and drop neighbours; the fit must use every neighbour
+    k = 255
+    a = np.linspace(0, 2 * np.pi, k, endpoint=False)
+    V = np.r_[[[0, 0, 0.0]], np.c_[np.cos(a), np.sin(a), 0.1 * np.cos(2 * a)],
+              np.c_[2 * np.cos(a + 0.01), 2 * np.sin(a + 0.01), 0.4 * np.cos(2 * a)]]
+    i = np.arange(k)
+    F = np.r_[np.c_[np.zeros(k, int), 1 + i, 1 + (i + 1) % k], np.c_[1 + i, 1 + k + i, 1 + (i + 1) % k],
+              np.c_[1 + (i + 1) % k, 1 + k + i, 1 + k + (i + 1) % k]]
+    c = curvlib.quadric_curvature(V, F, rings=1)
+    ref, _ = _reference_quadric(V, F, 1, curvlib.vertex_normals(V, F, "angle"))
+    np.testing.assert_allclose(c.kmin, ref[:, 0], rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(c.kmax, ref[:, 1], rtol=1e-9, atol=1e-9)
