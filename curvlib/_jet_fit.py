@@ -12,10 +12,13 @@ distinct moments of the normal equations (``sum u^i v^j``,
 ``2 <= i + j <= 2 degree``, and ``sum z u^i v^j``) are fused product-sums over
 the K axis. The ``n x n`` systems (n = 5, 9, 14 unknowns) are
 Jacobi-scaled, factored by LDL^T and solved in blocks of :data:`_FIT_BLOCK`
-vertices, one ``(n, nb)`` row of arrays per step.
+vertices, one ``(n, nb)`` row of arrays per step. From :data:`_THREADED`
+vertices on, two threads share the work (halves of the sorted vertices,
+disjoint outputs; numpy releases the GIL in its array loops).
 """
 
 import functools
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
@@ -23,7 +26,8 @@ from ._quadric_fit import shape_operator
 
 _BLOCK_PAIRS = 1 << 15   # (vertex, neighbour) pairs per block of moments
 _MIN_BLOCK = 16          # vertices per block at least (huge neighbourhoods: bounded work buffers)
-_FIT_BLOCK = 1 << 12     # vertices per block of the n x n solves
+_FIT_BLOCK = 1 << 13     # vertices per block of the n x n solves
+_THREADED = 1 << 15      # from this many vertices on, two threads share the fits
 
 # conditioning test on the Jacobi-scaled normal matrix Mn (unit diagonal, so
 # 1 <= lam_max <= n): a vertex passes iff lam_min > _COND * lam_max (as the quadric fit).
@@ -193,35 +197,47 @@ def fit_all(V, starts, counts, indices, candidates, T1, T2, N, degree):
     csorted = counts[order]
     ssorted = starts[order]
     total = len(order)
-    S = np.empty((lay["nmom"] + lay["n"], total))
-    scale = np.empty(total)
-    ws = _Workspace(lay["n"])
-    i = 0
-    while i < total:
-        nb = max(_MIN_BLOCK, _BLOCK_PAIRS // int(csorted[i]))
-        j = min(i + nb, total)
-        rows = order[i:j]
-        K = int(csorted[j - 1])
-        D, z, mono, idx, pos = ws.get(K, j - i)
-        slot = np.arange(K)[:, None]
-        if csorted[i] == K:   # one size (sorted: the usual case)
-            np.add(slot, ssorted[i:j], out=pos)
-            np.take(indices, pos, out=idx)
-        else:                 # pad with the vertex itself: a zero offset, exact zeros in every sum
-            c = csorted[i:j]
-            np.add(np.minimum(slot, c - 1), ssorted[i:j], out=pos)
-            np.take(indices, pos, out=idx)
-            np.copyto(idx, rows, where=slot >= c)
-        _moments(idx, rows, csorted[i:j] - 1, Vc, Fs[:, :, i:j], lay, S[:, i:j], scale[i:j], D, z, mono)
-        i = j
     out = np.zeros((3, nv))
     valid = np.zeros(nv, dtype=bool)
-    for i in range(0, total, _FIT_BLOCK):
-        j = min(i + _FIT_BLOCK, total)
-        coef, ok = _solve(S[:, i:j], lay)
-        coef[:, ~ok] = 0.0
-        rows = order[i:j]
-        for k, sk in enumerate(shape_operator(coef, scale[i:j])):
-            out[k, rows] = sk
-        valid[rows] = ok
+
+    def run(lo, hi):
+        """Moments and fits of the sorted vertices lo:hi (disjoint output columns per call)."""
+        S = np.empty((lay["nmom"] + lay["n"], hi - lo))
+        scale = np.empty(hi - lo)
+        ws = _Workspace(lay["n"])
+        i = lo
+        while i < hi:
+            nb = max(_MIN_BLOCK, _BLOCK_PAIRS // int(csorted[i]))
+            j = min(i + nb, hi)
+            rows = order[i:j]
+            K = int(csorted[j - 1])
+            D, z, mono, idx, pos = ws.get(K, j - i)
+            slot = np.arange(K)[:, None]
+            if csorted[i] == K:   # one size (sorted: the usual case)
+                np.add(slot, ssorted[i:j], out=pos)
+                np.take(indices, pos, out=idx)
+            else:                 # pad with the vertex itself: a zero offset, exact zeros in every sum
+                c = csorted[i:j]
+                np.add(np.minimum(slot, c - 1), ssorted[i:j], out=pos)
+                np.take(indices, pos, out=idx)
+                np.copyto(idx, rows, where=slot >= c)
+            _moments(idx, rows, csorted[i:j] - 1, Vc, Fs[:, :, i:j], lay, S[:, i - lo:j - lo], scale[i - lo:j - lo],
+                     D, z, mono)
+            i = j
+        for i in range(lo, hi, _FIT_BLOCK):
+            j = min(i + _FIT_BLOCK, hi)
+            coef, ok = _solve(S[:, i - lo:j - lo], lay)
+            coef[:, ~ok] = 0.0
+            rows = order[i:j]
+            for k, sk in enumerate(shape_operator(coef, scale[i - lo:j - lo])):
+                out[k, rows] = sk
+            valid[rows] = ok
+
+    if total >= _THREADED:   # two threads, one half of the vertices each (numpy releases the GIL)
+        half = total // 2
+        with ThreadPoolExecutor(max_workers=2) as pool:
+            for f in [pool.submit(run, 0, half), pool.submit(run, half, total)]:
+                f.result()
+    else:
+        run(0, total)
     return out, valid

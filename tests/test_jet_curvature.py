@@ -353,3 +353,21 @@ def test_errors():
                                                 "rings, degree, normals"):
         curvlib.curvature(s.V, s.F, "jet", area="mixed")
     assert np.isfinite(curvlib.jet_curvature(s.V, s.F, degree=np.int64(4)).kmin).all()
+
+
+def test_blocking_and_threads_do_not_change_the_values(monkeypatch):
+    """Tiny blocks (mixed neighbourhood sizes padded in one block), tiny solve blocks and the
+    two-thread path give the same values as one thread with the default blocks."""
+    from curvlib import _jet_fit
+
+    rng = np.random.default_rng(2)
+    m = _mesh("catenoid", 24, 0.2)
+    V, F = m.V, m.F[rng.permutation(len(m.F))]
+    want = curvlib.jet_curvature(V, F, degree=3)
+    monkeypatch.setattr(_jet_fit, "_THREADED", 64)
+    monkeypatch.setattr(_jet_fit, "_BLOCK_PAIRS", 200)
+    monkeypatch.setattr(_jet_fit, "_MIN_BLOCK", 3)
+    monkeypatch.setattr(_jet_fit, "_FIT_BLOCK", 7)
+    got = curvlib.jet_curvature(V, F, degree=3)
+    for a, b in zip(want, got):
+        np.testing.assert_allclose(b, a, rtol=1e-12, atol=1e-12)
