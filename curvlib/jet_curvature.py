@@ -37,16 +37,20 @@ def jet_curvature(V, F, *, rings=2, degree=3, normals=None):
     :func:`quadric_curvature` does (directions lifted to 3D, tangent to n).
     ``degree=2`` is :func:`quadric_curvature` (the same fit, equal to
     rounding). The default ``degree=3`` also fits the surface's cubic terms,
-    which otherwise bias a quadric fit by O(h) wherever the neighbourhood is
-    not symmetric about p (irregular or jittered meshes, boundaries); a
-    quadric is then first order, the cubic jet second order.
+    which otherwise alias into the quadratic coefficients, an O(h) bias,
+    wherever the neighbourhood is not symmetric about p (irregular or
+    jittered meshes, boundaries): on tangentially jittered meshes the
+    quadric fit's interior error converges at order 1.1-1.5 only, the
+    cubic jet's at order 2 (measured, ``tests/test_jet_curvature.py``).
+    ``degree=4`` also removes the quartic terms' O(h^2) bias (order 3 to
+    4), in about 1.5 times the time, needing larger neighbourhoods.
 
     Pointwise, curvlib's convention (sphere positive with outward faces),
     ``kmin <= kmax``; ``K = kmin kmax``, ``H = (kmin + kmax) / 2``.
     Flipping the faces flips n and so negates and swaps kmin and kmax.
 
-    The fit has ``n = 5, 9, 14`` unknowns for degree 2, 3, 4; a vertex
-    needs at least ``n + 1`` neighbours (quadric's rule: one spare).
+    The fit has ``k = 5, 9, 14`` unknowns for degree 2, 3, 4; a vertex
+    needs at least ``k + 1`` neighbours (quadric's rule: one spare).
     Neighbourhoods with fewer are grown by 3 rings more (as
     :func:`quadric_curvature`). A fit is singular when the normal matrix,
     scaled to a unit diagonal, has ``lam_min <= 1e-10 lam_max``
@@ -54,16 +58,19 @@ def jet_curvature(V, F, *, rings=2, degree=3, normals=None):
     quartic jet is singular more often than a quadric, e.g. near the
     boundary of a regular grid, where a 2-ring lies on ``degree + 1``
     parallel lines. Vertices still short of points or with a singular fit
-    get a second attempt with 3 rings more than their first. Vertices that
-    fail that too (components too small for the fit: fewer than n + 2
-    vertices, 7, 11, 16 for degree 2, 3, 4, e.g. a tetrahedron or an
-    octahedron; rarely larger ones), unreferenced vertices and
-    vertices whose vertex normal is undefined get NaN in every output.
-    The second attempt is the one difference from
-    :func:`quadric_curvature` at ``degree=2``: where the quadric fit is
-    singular, the grown one may not be (a value instead of NaN). Boundary
-    vertices are fitted to the one-sided neighbourhood they have (less
-    accurate, not NaN).
+    get a second attempt with 3 rings more than their first. NaN (in
+    every output) is left at the vertices that fail that too, at
+    unreferenced vertices and where the vertex normal is undefined (or
+    given as zero): components too small for the fit (fewer than
+    ``k + 2`` vertices: 7, 11, 16 for degree 2, 3, 4, e.g. a tetrahedron
+    or an octahedron) and, rarely, larger ones without enough distinct
+    points (an icosahedron at degree 3: its 11 neighbours span a rank-7
+    cubic design; a strip two vertices wide at degree 4). The second
+    attempt is the one difference from :func:`quadric_curvature` at
+    ``degree=2``: where the quadric fit is singular, the grown one may not
+    be (a value instead of NaN). Boundary vertices are fitted to the
+    one-sided neighbourhood they have (less accurate, not NaN). Two
+    threads share the fits on large meshes.
 
     Parameters
     ----------
