@@ -7,14 +7,16 @@ the coordinate-major layout: every quantity is a contiguous (b,) array that
 stays in cache while it is used, instead of dozens of (m,) or (m, 3, 3)
 temporaries streamed through memory. Only the per-corner results are written
 to (3, m) arrays, which are summed at the vertices by ``np.bincount`` in the
-same order as before, so the values equal those of the unblocked formulas up
-to the rounding of a few reassociated dot products.
+same order as before. The values equal those of the whole-array formulas up
+to rounding: one cross product per face serves the normal weights and the
+areas of all three corners (the corner cross products of
+:mod:`curvlib._corners` are the same vector), ``e0 . T`` and ``e0 . B`` are
+taken as ``|e0|`` and 0, and a few products are reassociated.
 
 Edges follow :mod:`curvlib.face_second_fundamental_forms` (``e_i`` opposite
 corner i: ``e0 = p2 - p1, e1 = p0 - p2, e2 = p1 - p0``). The corner edge
 vectors of :mod:`curvlib._corners` are these up to sign (``a_i = e_{i+2}``,
-``b_i = -e_{i+1}``), so its corner cross products are ``e_{i+1} x e_{i+2}``
-and its corner dot products ``-(e_{i+1} . e_{i+2})``, bit for bit.
+``b_i = -e_{i+1}``), so its corner dot products are ``-(e_{i+1} . e_{i+2})``.
 """
 
 import numpy as np
@@ -91,10 +93,11 @@ def max_normals(VT, FT, n):
 def face_forms_block(VT, NT, FT, s, typeset=False):
     """Face frames and second fundamental forms of the faces in block s.
 
-    Returns a dict: the edges ``e`` and squared lengths ``l2``, the unit
-    normal ``nf``, frame ``T``, ``B`` (tuples of three (b,) coordinate
-    arrays), ``ef, ff, gf`` and the mask ``ok`` of faces with a well-posed fit,
-    and the corner normals ``nc``, as :func:`curvlib.face_second_fundamental_forms`.
+    Returns a dict: the edges ``e`` and squared lengths ``l2``, twice the
+    area ``cn`` (and ``scn``: 1 on degenerate faces), the unit normal ``nf``,
+    frame ``T``, ``B`` (tuples of three (b,) coordinate arrays), ``ef, ff,
+    gf`` and the mask ``ok`` of faces with a well-posed fit, and the corner
+    normals ``nc``, as :func:`curvlib.face_second_fundamental_forms`.
     """
     e = _edges(VT, FT, s)
     nc = [_gather(NT, FT[i, s]) for i in range(3)]
@@ -107,8 +110,9 @@ def face_forms_block(VT, NT, FT, s, typeset=False):
     lt = np.sqrt(np.where(l2[0] > 0, l2[0], 1.0))
     T = tuple(x / lt for x in e[0])
     B = _cross(nf, T)
-    u = [_dot(x, T) for x in e]
-    v = [_dot(x, B) for x in e]
+    # e0 along T: u0 = |e0|, v0 = 0 (what e0 . T, e0 . B give up to rounding)
+    u = [np.sqrt(l2[0]), _dot(e[1], T), _dot(e[2], T)]
+    v = [None, _dot(e[1], B), _dot(e[2], B)]
     dn = [tuple(nc[b][k] - nc[a][k] for k in range(3)) for a, b in ((1, 2), (2, 0), (0, 1))]
     rt = [_dot(x, T) for x in dn]
     if typeset:
@@ -122,12 +126,12 @@ def face_forms_block(VT, NT, FT, s, typeset=False):
         rb = [_dot(x, B) for x in dn]
     # normal equations of  [u v 0; 0 u v] (e f g) = (rt, rb)  over the three edges:
     # A = [[uu, uv, 0], [uv, uu + vv, uv], [0, uv, vv]], solved by the adjugate
-    uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2]
-    uv = u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
-    vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2]
+    uu = l2[0] + u[1] * u[1] + u[2] * u[2]
+    uv = u[1] * v[1] + u[2] * v[2]
+    vv = v[1] * v[1] + v[2] * v[2]
     r1 = u[0] * rt[0] + u[1] * rt[1] + u[2] * rt[2]
-    r2 = (v[0] * rt[0] + u[0] * rb[0]) + (v[1] * rt[1] + u[1] * rb[1]) + (v[2] * rt[2] + u[2] * rb[2])
-    r3 = v[0] * rb[0] + v[1] * rb[1] + v[2] * rb[2]
+    r2 = u[0] * rb[0] + (v[1] * rt[1] + u[1] * rb[1]) + (v[2] * rt[2] + u[2] * rb[2])
+    r3 = v[1] * rb[1] + v[2] * rb[2]
     a22 = uu + vv
     c11 = a22 * vv - uv * uv
     c12 = -(uv * vv)
@@ -142,28 +146,25 @@ def face_forms_block(VT, NT, FT, s, typeset=False):
     ef = (c11 * r1 + c12 * r2 + c13 * r3) / sdet
     ff = (c12 * r1 + c22 * r2 + c23 * r3) / sdet
     gf = (c13 * r1 + c23 * r2 + c33 * r3) / sdet
-    return dict(e=e, l2=l2, nf=nf, T=T, B=B, ef=ef, ff=ff, gf=gf, ok=ok, nc=nc)
+    return dict(e=e, l2=l2, cn=cn, scn=scn, nf=nf, T=T, B=B, ef=ef, ff=ff, gf=gf, ok=ok, nc=nc)
 
 
-def _corner_areas_block(e, l2, kind):
-    """(3,) list of (b,) corner areas of ``vertex_areas._corner_areas`` (mixed or barycentric)."""
-    a2 = (l2[2], l2[0], l2[1])                            # |a_i|^2 = |e_{i+2}|^2
-    c0 = _cross(e[1], e[2])                               # the corner-0 cross product
-    cross2 = np.sqrt(_dot(c0, c0))
-    area = 0.5 * cross2
-    degenerate = cross2 <= _tol.DEGENERATE * np.maximum(np.maximum(a2[0], a2[1]), a2[2])
+def _corner_areas_block(r, kind):
+    """(3,) list of (b,) corner areas of ``vertex_areas._corner_areas`` (mixed or barycentric)
+    from the block dict `r` of :func:`face_forms_block`; arbitrary on its degenerate faces
+    (the caller zeroes every face that is not ``ok``)."""
+    e, l2, cn = r["e"], r["l2"], r["cn"]
+    area = 0.5 * cn
     if kind == "barycentric":
-        C = [np.where(degenerate, 0.0, area / 3.0)] * 3
-        return C
+        return [area / 3.0] * 3
+    a2 = (l2[2], l2[0], l2[1])                            # |a_i|^2 = |e_{i+2}|^2
     dot = [-_dot(e[(i + 1) % 3], e[(i + 2) % 3]) for i in range(3)]  # a_i . b_i
-    safe = np.where(degenerate, 1.0, cross2)
-    cot = [d / safe for d in dot]
+    cot = [d / r["scn"] for d in dot]
     C = [(a2[i] * cot[(i + 2) % 3] + a2[(i + 2) % 3] * cot[(i + 1) % 3]) / 8.0 for i in range(3)]
     obtuse = [d < 0 for d in dot]
     any_obtuse = obtuse[0] | obtuse[1] | obtuse[2]
     half, quarter = area / 2.0, area / 4.0
-    C = [np.where(any_obtuse, np.where(obtuse[i], half, quarter), C[i]) for i in range(3)]
-    return [np.where(degenerate, 0.0, x) for x in C]
+    return [np.where(any_obtuse, np.where(obtuse[i], half, quarter), C[i]) for i in range(3)]
 
 
 def rusinkiewicz_tensors(VT, FT, NT, T1T, T2T, area, Cvor=None, typeset=False):
@@ -185,9 +186,8 @@ def rusinkiewicz_tensors(VT, FT, NT, T1T, T2T, area, Cvor=None, typeset=False):
         if area == "voronoi":
             Cb = [np.where(ok, Cvor[s, j], 0.0) for j in range(3)]
         else:
-            Cb = [np.where(ok, x, 0.0) for x in _corner_areas_block(r["e"], r["l2"], area)]
+            Cb = [np.where(ok, x, 0.0) for x in _corner_areas_block(r, area)]
         e_, f_, g_ = np.where(ok, r["ef"], 0.0), np.where(ok, r["ff"], 0.0), np.where(ok, r["gf"], 0.0)
-        f2 = 2 * f_
         for j in range(3):
             C[s, j] = Cb[j]
             vj = FT[j, s]
@@ -207,10 +207,14 @@ def rusinkiewicz_tensors(VT, FT, NT, T1T, T2T, area, Cvor=None, typeset=False):
                 R2 = tuple(np.where(opposite, -T2[k], R2[k]) for k in range(3))
             u1, v1 = _dot(R1, T), _dot(R1, B)
             u2, v2 = _dot(R2, T), _dot(R2, B)
+            # w II(R_a, R_b): (1, 1), (1, 2), (2, 2)
             w = Cb[j]
-            np.multiply(w, e_ * u1 * u1 + f2 * u1 * v1 + g_ * v1 * v1, out=K[0, j, s])
-            np.multiply(w, e_ * u1 * u2 + f_ * (u1 * v2 + v1 * u2) + g_ * v1 * v2, out=K[1, j, s])
-            np.multiply(w, e_ * u2 * u2 + f2 * u2 * v2 + g_ * v2 * v2, out=K[2, j, s])
+            ew, fw, gw = w * e_, w * f_, w * g_
+            p, q = ew * u1 + fw * v1, fw * u1 + gw * v1          # w II R1
+            np.add(u1 * p, v1 * q, out=K[0, j, s])
+            np.add(u2 * p, v2 * q, out=K[1, j, s])
+            p, q = ew * u2 + fw * v2, fw * u2 + gw * v2
+            np.add(u2 * p, v2 * q, out=K[2, j, s])
     A = np.bincount(FT.T.ravel(), weights=C.ravel(), minlength=n)
     out = []
     for q in range(3):
