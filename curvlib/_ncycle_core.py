@@ -167,9 +167,8 @@ def star_sums(Fr, lo, hi, n, rings, X):
     Fr = Fr.ravel()
     if rings == 1:
         out = np.empty((X.shape[1], n))
-        Xf = np.repeat(X, 3, axis=0)  # face-major, as F.ravel()
-        for k in range(X.shape[1]):
-            out[k] = np.bincount(Fr, weights=Xf[:, k], minlength=n)
+        for k in range(X.shape[1]):  # weights face-major, as F.ravel()
+            out[k] = np.bincount(Fr, weights=np.repeat(X[:, k], 3), minlength=n)
         return out
     it = lo.dtype
     R1 = ring1_pattern(lo, hi, n)
