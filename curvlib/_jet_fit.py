@@ -107,7 +107,7 @@ def _moments(idx, rows, npts, Vc, frames, lay, out, scale, D, z, mono):
         np.einsum("kn,kn->n", z, mono[k], out=out[m + k])
 
 
-def _solve(S, lay):
+def _solve(S, lay, work=None):
     """Solve the Jacobi-scaled normal equations of one block (moments `S` (nmom + n, nb)).
 
     Returns ``(coef5, ok)``: the coefficients of ``u^2, uv, v^2, u, v``
@@ -117,6 +117,8 @@ def _solve(S, lay):
     decided from the LDL^T factorisation (pivots ``d_j >= lam_min``,
     ``1 / trace(Mn^-1) <= lam_min <= n / trace(Mn^-1)``, ``1 <= lam_max <= n``);
     the vertices the bounds leave undecided get an eigenvalue computation.
+    `work` is an optional dict of reused buffers (only ever written below
+    the diagonal, so their zero upper triangles stay zero).
     """
     n = lay["n"]
     Mi = lay["M"]
@@ -128,7 +130,13 @@ def _solve(S, lay):
     diag *= idg * idg                       # the scaled diagonal: 1 (to rounding), or 0
     b = S[lay["nmom"]:] * idg
     # L holds the scaled matrix's strict lower triangle, overwritten column by column by L of LDL^T
-    L = np.zeros((n, n, nb))
+    if work is None:
+        work = {}
+    if work.get("nb", 0) < nb:
+        work.update(nb=nb, L=np.zeros((n, n, nb)), X=np.zeros((n, n, nb)))
+        work["X"][np.arange(n), np.arange(n)] = 1.0
+    L = work["L"][:, :, :nb]
+    X = work["X"][:, :, :nb]
     for j in range(n - 1):
         for i in range(j + 1, n):
             np.multiply(S[Mi[i, j]], idg[i], out=L[i, j])
@@ -150,15 +158,12 @@ def _solve(S, lay):
                 c /= Dp[j]
         pivots_ok = (Dp > 0.5 * _COND).all(axis=0)
         # X = L^-1 (unit lower triangular), row by row
-        X = np.zeros((n, n, nb))
-        X[0, 0] = 1.0
-        for k in range(1, n):
+        for k in range(1, n):   # (X's diagonal is 1, its upper triangle 0: never written)
             row = X[k, :k]
             np.negative(L[k, :k], out=row)
             for j in range(1, k):
                 np.multiply(L[k, j], X[j, :j], out=tmp[:j])
                 row[:j] -= tmp[:j]
-            X[k, k] = 1.0
         q = np.einsum("kin,kin->kn", X, X)
         tr = (q / Dp).sum(axis=0)                                           # trace(Mn^-1)
         ok = pivots_ok & (tr < 0.5 / (n * _COND))          # lam_min >= 1/tr > 2 n _COND >= _COND lam_max
@@ -205,6 +210,7 @@ def fit_all(V, starts, counts, indices, candidates, T1, T2, N, degree):
         S = np.empty((lay["nmom"] + lay["n"], hi - lo))
         scale = np.empty(hi - lo)
         ws = _Workspace(lay["n"])
+        work = {}
         i = lo
         while i < hi:
             nb = max(_MIN_BLOCK, _BLOCK_PAIRS // int(csorted[i]))
@@ -226,7 +232,7 @@ def fit_all(V, starts, counts, indices, candidates, T1, T2, N, degree):
             i = j
         for i in range(lo, hi, _FIT_BLOCK):
             j = min(i + _FIT_BLOCK, hi)
-            coef, ok = _solve(S[:, i - lo:j - lo], lay)
+            coef, ok = _solve(S[:, i - lo:j - lo], lay, work)
             coef[:, ~ok] = 0.0
             rows = order[i:j]
             for k, sk in enumerate(shape_operator(coef, scale[i - lo:j - lo])):

@@ -371,3 +371,43 @@ def test_blocking_and_threads_do_not_change_the_values(monkeypatch):
     got = curvlib.jet_curvature(V, F, degree=3)
     for a, b in zip(want, got):
         np.testing.assert_allclose(b, a, rtol=1e-12, atol=1e-12)
+
+
+@pytest.mark.parametrize("degree", [2, 3, 4])
+def test_conditioning_test_is_the_eigenvalue_test(degree):
+    """The LDL^T-bound test decides exactly like lam_min > 1e-10 lam_max of the unit-diagonal normal
+    matrix, on fits from well-posed to exactly singular (points ever closer to a line), and the
+    eigenvalue fallback for the undecided ones is exercised; the solution is the least-squares one."""
+    from curvlib import _jet_fit
+
+    lay = _jet_fit.layout(degree)
+    rng = np.random.default_rng(degree)
+    S, Mn, coefs = [], [], []
+    exps = lay["exps"]
+    for delta in np.r_[np.logspace(-14, 0, 500), 0.0]:
+        x = rng.uniform(-1, 1, 30)
+        y = delta * rng.uniform(-1, 1, 30) + 0.3 * x
+        z = rng.uniform(-1, 1, 30)
+        Phi = np.stack([x ** i * y ** j for i, j in exps], axis=1)
+        M = Phi.T @ Phi
+        s = np.empty(lay["nmom"] + lay["n"])
+        s[lay["M"]] = M
+        s[lay["nmom"]:] = Phi.T @ z
+        S.append(s)
+        dg = np.sqrt(np.diag(M))
+        Mn.append(M / np.outer(dg, dg))
+        coefs.append(np.linalg.lstsq(Phi, z, rcond=None)[0])
+    S = np.array(S).T
+    lam = np.linalg.eigvalsh(np.array(Mn))
+    expected = lam[:, 0] > 1e-10 * lam[:, -1]
+    coef, ok = _jet_fit._solve(S, lay)
+    assert expected.any() and not expected.all()
+    assert np.array_equal(ok, expected)
+    # some were decided by the eigenvalue fallback: trace(Mn^-1) in the band the bounds leave open
+    n = lay["n"]
+    pos = lam[:, 0] > 0
+    tr = (1.0 / lam[pos]).sum(axis=1)
+    assert ((tr >= 0.5 / (n * 1e-10)) & (tr <= 2 * n / 1e-10)).sum() >= 3
+    well = expected & (lam[:, 0] > 1e-6)
+    want = np.array(coefs)[well][:, [2, 3, 4, 0, 1]].T
+    np.testing.assert_allclose(coef[:, well], want, rtol=1e-6, atol=1e-6)
