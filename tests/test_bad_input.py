@@ -76,7 +76,7 @@ def test_per_vertex_outputs_keep_isolated_vertices():
     for method in curvlib.METHODS:
         c = curvlib.curvature(case.V, case.F, method=method)
         assert all(len(x) == n for x in c)
-        if method != "quadric":  # quadric: a 4-vertex tetrahedron is too small for its fit (documented NaN)
+        if method not in ("quadric", "jet"):  # a 4-vertex tetrahedron is too small for their fits (documented NaN)
             assert np.isfinite(c.H[:4]).all()
         assert (np.isnan(c.H[4:]) | (c.H[4:] == 0)).all()  # NaN (tensor methods) or 0 (cotan, dihedral), documented
 
