@@ -33,11 +33,29 @@ def _blocks(m):
 
 
 def _cross(a, b):
-    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+    """``a x b`` of coordinate triples (in ``np.cross``'s order), accumulating in place."""
+    out = []
+    for i, j in ((1, 2), (2, 0), (0, 1)):
+        c = a[i] * b[j]
+        c -= a[j] * b[i]
+        out.append(c)
+    return tuple(out)
 
 
-def _dot(a, b):
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+def _dot(a, b, out=None):
+    """``a . b`` of coordinate tuples (of any length), summed left to right in place."""
+    out = np.multiply(a[0], b[0], out=out)
+    for x, y in zip(a[1:], b[1:]):
+        out += x * y
+    return out
+
+
+def _axpy(sign, x, y, z):
+    """``z + sign * (x * y)`` (sign +-1), in place in a fresh array."""
+    t = x * y
+    if sign < 0:
+        return np.subtract(z, t, out=t)
+    return np.add(z, t, out=t)
 
 
 def _gather(XT, idx):
@@ -106,7 +124,9 @@ def face_forms_block(VT, NT, FT, s, typeset=False):
     cn = np.sqrt(_dot(cr, cr))
     ok = ~(cn <= _tol.DEGENERATE * np.maximum(np.maximum(l2[0], l2[1]), l2[2]))
     scn = np.where(ok, cn, 1.0)
-    nf = tuple(x / scn for x in cr)
+    for x in cr:
+        x /= scn
+    nf = cr
     lt = np.sqrt(np.where(l2[0] > 0, l2[0], 1.0))
     T = tuple(x / lt for x in e[0])
     B = _cross(nf, T)
@@ -126,12 +146,14 @@ def face_forms_block(VT, NT, FT, s, typeset=False):
         rb = [_dot(x, B) for x in dn]
     # normal equations of  [u v 0; 0 u v] (e f g) = (rt, rb)  over the three edges:
     # A = [[uu, uv, 0], [uv, uu + vv, uv], [0, uv, vv]], solved by the adjugate
-    uu = l2[0] + u[1] * u[1] + u[2] * u[2]
-    uv = u[1] * v[1] + u[2] * v[2]
-    vv = v[1] * v[1] + v[2] * v[2]
-    r1 = u[0] * rt[0] + u[1] * rt[1] + u[2] * rt[2]
-    r2 = u[0] * rb[0] + (v[1] * rt[1] + u[1] * rb[1]) + (v[2] * rt[2] + u[2] * rb[2])
-    r3 = v[1] * rb[1] + v[2] * rb[2]
+    uu = _dot((l2[0], u[1], u[2]), (1.0, u[1], u[2]))
+    uv = _dot(u[1:], v[1:])
+    vv = _dot(v[1:], v[1:])
+    r1 = _dot(u, rt)
+    r2 = u[0] * rb[0]
+    r2 += _dot((v[1], u[1]), (rt[1], rb[1]))
+    r2 += _dot((v[2], u[2]), (rt[2], rb[2]))
+    r3 = _dot(v[1:], rb[1:])
     a22 = uu + vv
     c11 = a22 * vv - uv * uv
     c12 = -(uv * vv)
@@ -143,9 +165,11 @@ def face_forms_block(VT, NT, FT, s, typeset=False):
     t = np.maximum(a22, 1e-300)
     ok &= np.abs(det) > 1e-14 * (t * t * t)
     sdet = np.where(ok, det, 1.0)
-    ef = (c11 * r1 + c12 * r2 + c13 * r3) / sdet
-    ff = (c12 * r1 + c22 * r2 + c23 * r3) / sdet
-    gf = (c13 * r1 + c23 * r2 + c33 * r3) / sdet
+    r = (r1, r2, r3)
+    ef, ff, gf = _dot((c11, c12, c13), r), _dot((c12, c22, c23), r), _dot((c13, c23, c33), r)
+    ef /= sdet
+    ff /= sdet
+    gf /= sdet
     return dict(e=e, l2=l2, cn=cn, scn=scn, nf=nf, T=T, B=B, ef=ef, ff=ff, gf=gf, ok=ok, nc=nc)
 
 
@@ -160,7 +184,9 @@ def _corner_areas_block(r, kind):
     a2 = (l2[2], l2[0], l2[1])                            # |a_i|^2 = |e_{i+2}|^2
     dot = [-_dot(e[(i + 1) % 3], e[(i + 2) % 3]) for i in range(3)]  # a_i . b_i
     cot = [d / r["scn"] for d in dot]
-    C = [(a2[i] * cot[(i + 2) % 3] + a2[(i + 2) % 3] * cot[(i + 1) % 3]) / 8.0 for i in range(3)]
+    C = [_dot((a2[i], a2[(i + 2) % 3]), (cot[(i + 2) % 3], cot[(i + 1) % 3])) for i in range(3)]
+    for x in C:
+        x /= 8.0
     obtuse = [d < 0 for d in dot]
     any_obtuse = obtuse[0] | obtuse[1] | obtuse[2]
     half, quarter = area / 2.0, area / 4.0
@@ -194,27 +220,33 @@ def rusinkiewicz_tensors(VT, FT, NT, T1T, T2T, area, Cvor=None, typeset=False):
             No = r["nc"][j]
             T1, T2 = _gather(T1T, vj), _gather(T2T, vj)
             # rotate_frames(T1, T2, No, nf)
+            # (arithmetic in place: every temporary is a fresh (b,) array reused at once)
             ndot = _dot(No, nf)
-            perp = tuple(nf[k] - ndot * No[k] for k in range(3))
+            perp = [_axpy(-1.0, ndot, No[k], nf[k]) for k in range(3)]     # nf - ndot No
             opposite = ndot <= -1.0 + 1e-15
-            den = np.where(opposite, 1.0, 1.0 + ndot)
-            dperp = tuple((No[k] + nf[k]) / den for k in range(3))
+            den = ndot + 1.0
+            den[opposite] = 1.0
+            dperp = []
+            for k in range(3):
+                t = No[k] + nf[k]
+                t /= den
+                dperp.append(t)
             p1, p2 = _dot(T1, perp), _dot(T2, perp)
-            R1 = tuple(T1[k] - dperp[k] * p1 for k in range(3))
-            R2 = tuple(T2[k] - dperp[k] * p2 for k in range(3))
+            R1 = [_axpy(-1.0, dperp[k], p1, T1[k]) for k in range(3)]      # T1 - dperp (T1 . perp)
+            R2 = [_axpy(-1.0, dperp[k], p2, T2[k]) for k in range(3)]
             if opposite.any():
-                R1 = tuple(np.where(opposite, -T1[k], R1[k]) for k in range(3))
-                R2 = tuple(np.where(opposite, -T2[k], R2[k]) for k in range(3))
+                R1 = [np.where(opposite, -T1[k], R1[k]) for k in range(3)]
+                R2 = [np.where(opposite, -T2[k], R2[k]) for k in range(3)]
             u1, v1 = _dot(R1, T), _dot(R1, B)
             u2, v2 = _dot(R2, T), _dot(R2, B)
             # w II(R_a, R_b): (1, 1), (1, 2), (2, 2)
             w = Cb[j]
             ew, fw, gw = w * e_, w * f_, w * g_
-            p, q = ew * u1 + fw * v1, fw * u1 + gw * v1          # w II R1
-            np.add(u1 * p, v1 * q, out=K[0, j, s])
-            np.add(u2 * p, v2 * q, out=K[1, j, s])
-            p, q = ew * u2 + fw * v2, fw * u2 + gw * v2
-            np.add(u2 * p, v2 * q, out=K[2, j, s])
+            p, q = _dot((ew, fw), (u1, v1)), _dot((fw, gw), (u1, v1))    # w II R1
+            _dot((u1, v1), (p, q), out=K[0, j, s])
+            _dot((u2, v2), (p, q), out=K[1, j, s])
+            p, q = _dot((ew, fw), (u2, v2)), _dot((fw, gw), (u2, v2))
+            _dot((u2, v2), (p, q), out=K[2, j, s])
     A = np.bincount(FT.T.ravel(), weights=C.ravel(), minlength=n)
     out = []
     for q in range(3):
