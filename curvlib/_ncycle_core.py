@@ -24,10 +24,11 @@ def halfedge_twins(FT, n):
 
     Half-edge ``h = i m + f`` (corner-major) of face f is opposite corner i
     and runs from ``F[f, i+1]`` to ``F[f, i+2]``; `FT` is the (3, m)
-    transposed faces. Returns ``(twin, lo, hi)``: the (3, m) other half-edge
-    of h's edge where the edge has exactly two half-edges running opposite
-    ways (consistently oriented faces), else -1 (boundary, non-manifold and
-    misoriented edges); and the unique undirected edges ``lo < hi``, sorted.
+    transposed faces. Returns ``(twin, lo, hi)``: the (3, m) face of the
+    other half-edge of h's edge where the edge has exactly two half-edges
+    running opposite ways (consistently oriented faces), else -1 (boundary,
+    non-manifold and misoriented edges); and the unique undirected edges
+    ``lo < hi``, sorted.
     """
     m = FT.shape[1]
     it = np.int32 if max(n, 3 * m) < 2**31 - 1 else np.int64
@@ -54,7 +55,7 @@ def halfedge_twins(FT, n):
     a, b = order[pair], order[pair + 1]
     keep = tail[a] != tail[b]  # misoriented pairs (the same direction twice) get no twin
     a, b = a[keep], b[keep]
-    twin[a], twin[b] = b, a
+    twin[a], twin[b] = b % m, a % m
     row = np.repeat(np.arange(n, dtype=it), np.diff(indptr))
     return twin.reshape(3, m), row[starts], col[starts]
 
@@ -110,21 +111,25 @@ def face_tensors(VT, FT, nfT, cn0, twin):
     for s in _blocks(m):
         e = _edges(VT, FT, s)
         no = (nfT[0, s], nfT[1, s], nfT[2, s])
-        acc = None
+        acc = []
         for i in range(3):
             d = e[i]
-            h = twin[i, s]
-            has = h >= 0
-            gf = np.where(has, h, 0) % m
-            valid = has & fok[s] & fok[gf]
+            gf = twin[i, s]                     # -1 (no twin) gathers the last face: masked
+            valid = (gf >= 0) & fok[s] & fok[gf]
             nt = (nfT[0][gf], nfT[1][gf], nfT[2][gf])
             y = _dot(_cross(no, nt), d)
             l = np.sqrt(_dot(d, d))
-            x = _dot(no, nt) * l
+            x = _dot(no, nt)
+            x *= l
             theta = np.where(valid, np.arctan2(y, x), 0.0)
             sc = theta / (np.where(l > 0, l, 1.0) * 2.0)  # an edge with an angle has two faces
-            te = [sc * (d[a] * d[b]) for a, b in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))]
-            acc = te if acc is None else [p + q for p, q in zip(acc, te)]
+            for k, (a, b) in enumerate(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))):
+                t = d[a] * d[b]
+                t *= sc
+                if i == 0:
+                    acc.append(t)
+                else:
+                    acc[k] += t
         for k in range(6):
             Tf[s, k] = acc[k]
         Tf[s, 6] = 0.5 * cn0[s]

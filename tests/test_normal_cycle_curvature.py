@@ -90,12 +90,15 @@ def test_halfedge_twins():
         twin, lo, hi = halfedge_twins(np.ascontiguousarray(F.T), len(V))
         topo = curvlib.edges(F)
         np.testing.assert_array_equal(np.c_[lo, hi], topo.E)
-        h = np.arange(3 * m).reshape(3, m)
+        f = np.broadcast_to(np.arange(m), (3, m))
         has = twin >= 0
-        assert (twin[has] != h[has]).all()
-        assert (twin.ravel()[twin[has]] == h[has]).all()           # an involution
-        fe = topo.face_edge.T                                       # (3, m), corner-major like h
-        assert (fe.ravel()[twin[has]] == fe[has]).all()             # the same edge
+        assert (twin[has] != f[has]).all()
+        fe = topo.face_edge.T                                       # (3, m): edge of half-edge (i, f)
+        # the twin face has the same edge, and the pairing is an involution
+        g, e = twin[has], fe[has]
+        i_in_g = np.argmax(topo.face_edge[g] == e[:, None], axis=1)
+        assert (topo.face_edge[g, i_in_g] == e).all()
+        assert (twin[i_in_g, g] == f[has]).all()
         # twins exactly on the manifold, consistently oriented edges
         bad = np.zeros(len(topo.E), bool)
         bad[misoriented_edges(F).edge] = True
