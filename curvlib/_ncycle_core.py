@@ -181,7 +181,9 @@ def star_sums(Fr, lo, hi, n, rings, X):
     for _ in range(rings - 2):
         Rk = Rk @ R1
         Rk.data[:] = 1
+    # the (m, n) face-vertex matrix is CSR as it stands; the star's transpose (face f: the
+    # vertices whose ring f touches) is its boolean product with the ring pattern
     FV = sp.csr_matrix((np.ones(3 * m, dtype=np.int8), Fr.astype(it), np.arange(0, 3 * m + 1, 3, dtype=it)), shape=(m, n))
-    S = Rk @ FV.T.tocsr()
-    S = sp.csr_matrix((np.ones(S.nnz), S.indices, S.indptr), shape=S.shape)
-    return np.ascontiguousarray((S @ X).T)
+    ST = FV @ Rk
+    ST = sp.csr_matrix((np.ones(ST.nnz), ST.indices, ST.indptr), shape=ST.shape)
+    return np.ascontiguousarray((ST.T @ X).T)
