@@ -81,35 +81,43 @@ def eig_sym2(a, b, c):
     # formulas (no trigonometry): the larger of |cos|, |sin| from a square root,
     # the other from sin 2phi = 2 sin cos, so both are accurate to a few ulps.
     a, b, c = (np.asarray(x, dtype=np.float64) for x in (a, b, c))
-    m = 0.5 * (a + c)
-    h = 0.5 * (a - c)
+    m = a + c
+    m *= 0.5
+    h = a - c
+    h *= 0.5
     with np.errstate(over="ignore", under="ignore"):
-        r = np.sqrt(h * h + b * b)
+        r = h * h
+        r += b * b
+    np.sqrt(r, out=r)
     fix = ~((r > 1e-150) & (r < 1e150))  # under/overflow of the squares (and 0, NaN): hypot
     if fix.any():
         r[fix] = np.hypot(h[fix], b[fix])
     pos = h >= 0
     zero = r == 0
     sr = np.where(zero, 1.0, r)
-    big = np.sqrt(0.5 * (1.0 + np.abs(h) / sr))         # cos phi if h >= 0, |sin phi| otherwise
-    other = b / (2.0 * sr * big)                         # sin phi if h >= 0, cos phi * sign(b)
+    big = np.abs(h)
+    big /= sr
+    big += 1.0
+    big *= 0.5
+    np.sqrt(big, out=big)                      # cos phi if h >= 0, |sin phi| otherwise
+    t = sr * big
+    t *= 2.0
+    other = np.divide(b, t, out=t)             # sin phi if h >= 0, cos phi * sign(b)
     cs = np.where(pos, big, np.abs(other))
     sn = np.where(pos, other, np.copysign(big, b))
-    cs = np.where(zero, 1.0, cs)
-    sn = np.where(zero, 0.0, sn)
+    cs[zero] = 1.0
+    sn[zero] = 0.0
     return m - r, m + r, cs, sn
 
 
 def principal_from_tensor(a, b, c, T1, T2):
     """kmin, kmax, dmin, dmax from the curvature tensor ``[[a, b], [b, c]]`` in the frame (T1, T2)."""
     kmin, kmax, cs, sn = eig_sym2(a, b, c)
-    T1, T2 = np.asarray(T1, dtype=np.float64), np.asarray(T2, dtype=np.float64)
-    dmax = np.empty(T1.shape)
-    dmin = np.empty(T1.shape)
-    for k in range(3):
-        t1, t2 = T1[:, k], T2[:, k]
-        np.add(cs * t1, sn * t2, out=dmax[:, k])
-        np.subtract(cs * t2, sn * t1, out=dmin[:, k])
+    cs, sn = cs[:, None], sn[:, None]
+    dmax = np.multiply(T1, cs, order="C")
+    dmax += T2 * sn
+    dmin = np.multiply(T2, cs, order="C")
+    dmin -= T1 * sn
     return kmin, kmax, dmin, dmax
 
 
