@@ -81,6 +81,10 @@ def eig_sym2(a, b, c):
     # formulas (no trigonometry): the larger of |cos|, |sin| from a square root,
     # the other from sin 2phi = 2 sin cos, so both are accurate to a few ulps.
     a, b, c = (np.asarray(x, dtype=np.float64) for x in (a, b, c))
+    shape = np.broadcast_shapes(a.shape, b.shape, c.shape)
+    if len(shape) != 1:  # any stack (or a single tensor): computed flat
+        return tuple(x.reshape(shape) for x in eig_sym2(*(np.broadcast_to(x, shape).ravel() for x in (a, b, c))))
+    a, b, c = np.broadcast_arrays(a, b, c)
     m = a + c
     m *= 0.5
     h = a - c
