@@ -3,10 +3,10 @@
 No unique-edge table is needed for the per-face sums: every face adds, for
 each of its three half-edges, its half ``beta d d^T / (2 l)`` of the edge
 tensor, computed from its own edge vector and the normal of the face across
-(its *twin*; edges without a twin have no angle). The dihedral angle seen from either face of an edge is the same
-number (the cross product and the edge vector both change sign), so each
-face's share equals that of :func:`curvlib.dihedral_angles` on the unique
-edges. Twins are found with two counting sorts (scipy's CSR construction)
+(its *twin*; edges without a twin have no angle). The dihedral angle seen
+from either face of an edge is the same number (the cross product and the
+edge vector both change sign), so each face's share equals that of
+:func:`curvlib.dihedral_angles` on the unique edges. Twins are found with two counting sorts (scipy's CSR construction)
 instead of a comparison sort, so the cost does not depend on the vertex order.
 The per-face work runs on blocks of faces in the coordinate-major layout, as
 in :mod:`curvlib._rusink_core`.
