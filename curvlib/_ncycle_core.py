@@ -176,7 +176,7 @@ def star_sums(Fr, lo, hi, n, rings, X):
             out[k] = np.bincount(Fr, weights=np.repeat(X[:, k], 3), minlength=n)
         return out
     it = lo.dtype
-    R1 = ring1_pattern(lo, hi, n)
+    R1 = ring1_pattern(lo, hi, n, np.int32)  # int32: products count paths, which overflow int8 at valence 255
     Rk = R1
     for _ in range(rings - 2):
         Rk = Rk @ R1

@@ -170,7 +170,9 @@ def _index_dtype(F, n):
 def ring_matrix(F, n, rings):
     """Boolean-valued (n, n) CSR: entry (i, j) = 1 iff j is in the `rings`-ring of i (i itself included)."""
     A = adjacency(F, n)
-    step = (A + sp.identity(n, dtype=np.int8, format="csr")).tocsr()
+    # int32: the products count paths (up to the valence + 1), which would wrap in int8 and, at a
+    # count of exactly 256, vanish from the product (scipy drops zero sums)
+    step = (A + sp.identity(n, dtype=np.int8, format="csr")).tocsr().astype(np.int32)
     step.data[:] = 1
     Rk = step.copy()  # the 1-ring; each product adds a ring (no product with the identity first)
     for _ in range(rings - 1):

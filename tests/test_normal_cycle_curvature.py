@@ -104,3 +104,25 @@ def test_halfedge_twins():
         bad[misoriented_edges(F).edge] = True
         expect = (topo.count == 2) & ~bad
         np.testing.assert_array_equal(has, expect[fe])
+
+
+def test_rings_at_a_vertex_of_valence_255():
+    """Ring neighbourhoods are sparse products that count paths: at a vertex of valence 255 a count
+    reaches 256, which an 8-bit product wraps to 0 and drops. The centre of a 255-triangle fan must
+    keep itself and every rim vertex in its rings, in ring_matrix and in the normal cycle's ring sums."""
+    from curvlib._ncycle_core import halfedge_twins, star_sums
+    from curvlib._tensor_frames import face_star, ring_matrix
+
+    k = 255
+    t = np.linspace(0, 2 * np.pi, k, endpoint=False)
+    V = np.r_[[[0.0, 0.0, 0.3]], np.c_[np.cos(t), np.sin(t), np.zeros(k)]]
+    F = np.array([[0, 1 + i, 1 + (i + 1) % k] for i in range(k)])
+    for rings in (2, 3):
+        R = ring_matrix(F, len(V), rings)
+        assert R[0].nnz == k + 1 and R[0, 0] == 1
+    Fc = curvlib.check_mesh(V, F)[1]
+    E = curvlib.edges(Fc).E
+    for rings in (2, 3):
+        got = star_sums(Fc, E[:, 0], E[:, 1], len(V), rings, np.ones((len(F), 1)))[0]
+        want = np.asarray(face_star(Fc, len(V), rings).sum(axis=1)).ravel()
+        assert got[0] == len(F) and np.array_equal(got, want)
