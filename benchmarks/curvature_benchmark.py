@@ -760,6 +760,7 @@ def main():
     # the same neighbourhood as libigl's default (5-ring), for noisy meshes
     contenders["curvlib quadric rings=5"] = curvlib_method("quadric", rings=5)
     contenders["curvlib normal_cycle rings=4"] = curvlib_method("normal_cycle", rings=4)
+    contenders["curvlib jet degree=4"] = curvlib_method("jet", degree=4)
     # the chapter's H and K divided by a third of the adjacent area (VTK's dual cell)
     contenders["curvlib cotan area=barycentric"] = curvlib_method("cotan", area="barycentric")
     contenders["curvlib dihedral area=barycentric"] = curvlib_method("dihedral", area="barycentric")
