@@ -3,7 +3,7 @@
 Run by hand (not in CI), from the repository root::
 
     .venv/bin/pip install -r benchmarks/requirements.txt     # the peers (optional)
-    .venv/bin/python benchmarks/curvature_benchmark.py        # full run, ~20 min
+    .venv/bin/python benchmarks/curvature_benchmark.py        # full run, a few minutes (measured 2 min on 2 cores)
     .venv/bin/python benchmarks/curvature_benchmark.py --quick
 
 It writes ``benchmarks/results.md`` (Markdown tables that a book page
@@ -673,17 +673,25 @@ def report(data, path):
     for k, v in data["verdicts"].items():
         w(f"- `{k}`: {v}")
     w("")
+    big = tim.get("1M", {}).get("times", {})
+    fused, two = big.get(FUSED), big.get("curvlib K + H (gaussian_curvature + mean_curvature)")
+    slower = f" (here {two / fused:.1f} times longer)" if fused and two else ""
     w("Notes on the targets. Timings come from a 2-core machine shared with other jobs: every number is the "
       "minimum over repeats, and the K + H race is interleaved so that curvlib and PyVista see the same load; "
-      "ratios within one run are meaningful, absolute values are not. VTK computes K and H in one compiled pass "
-      "per quantity; curvlib's numpy pipeline makes one pass per array operation over (3, 3, m) corner arrays "
-      "(the stage table above), so at 1M faces memory traffic, not arithmetic, sets its floor. On the clean "
-      "saddles and the catenoid (regular grids, the same diagonal in every cell) VTK's values, which divide by a "
-      "third of the adjacent area, beat curvlib's mixed-area cotan/dihedral values in kmin/kmax by a constant "
-      "factor (both converge at order 2), and in H on the two saddles; on the catenoid curvlib's corrected H is "
-      "several times better than every peer. With noise, the 5-ring quadric of curvlib ties libigl's 5-ring "
-      "fit (the same neighbourhood), and curvlib's 4-ring normal cycle is the most accurate on the torus and "
-      "the saddles.\n")
+      "ratios within one run are meaningful, absolute values are not. curvlib's K + H (`curvature(method="
+      "'cotan')`) is one fused numpy pass over the faces in cache-sized blocks, summed into the vertices block "
+      "by block, with the edge topology (boundary, orientation) built at the same time in a second thread; the "
+      "stage table shows its parts on one thread. VTK's filter is single-threaded compiled code, one pass per "
+      "quantity. The composable `gaussian_curvature` and `mean_curvature` each repeat the checks and the corner "
+      f"geometry{slower}: they are the building blocks, not the fast path. On clean regular grids (the saddles "
+      "and the catenoid) VTK's pointwise values, K over a third of the adjacent area and H as the average over a "
+      "vertex's edges of 3 l theta / (A_f + A_g), beat curvlib's mixed-area cotan and dihedral values by a "
+      "constant factor (all second order); curvlib's barycentric-area variants reproduce VTK's K exactly. The "
+      "osculating jets converge faster than every one-ring formula: the quartic jet (`jet degree=4`) has the "
+      "smallest kmin/kmax error on every clean and jittered surface here but the sphere (where Rusinkiewicz's "
+      "fit and the corrected measures are exact to rounding), and the cubic jet, like the quadric, keeps "
+      "converging on jittered meshes. With noise, the 5-ring quadric of curvlib ties libigl's 5-ring fit (the "
+      "same neighbourhood), and curvlib's 4-ring normal cycle is the most accurate on the torus and the saddles.\n")
     # the long per-surface tables come last, so that a page can include everything above them
     w("## Details per surface and variant (finest resolution; near-bnd = within 2 rings of the boundary)\n")
     for key in keys:
