@@ -20,7 +20,7 @@ from ._bad_corpus import EXPECTED_ERRORS, array_cases, file_cases, run, targets
 CASES = array_cases()
 TARGETS = targets()
 #: Generous bound against hangs, not a timing test: the slowest call measured
-#: (quadric on 1000 tetrahedra) takes about 1.3 s on the development machine.
+#: (dihedral H on 1000 separate tetrahedra) takes about 7 ms on the development machine.
 LIMIT = 5.0
 #: Words an error message uses to name what is wrong.
 NAMING = ("V ", "F ", "face", "vertex", "vertices", "orient", "method", "normal", "area", "manifold", "edge")
