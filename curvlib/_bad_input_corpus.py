@@ -401,8 +401,8 @@ def check_result(kind, result, V, F):
             allowed = unsupported_vertices(V, F) | _no_normal(V, F)
             if kind == "quadric_curvature":
                 allowed |= _small_components(V, F, size=8)
-            if kind == "jet_curvature":   # degree 3 (the default): 9 unknowns, 10 neighbours
-                allowed |= _small_components(V, F, size=11)
+            if kind == "jet_curvature":   # lowered to the quadric where a cubic cannot be fitted
+                allowed |= _small_components(V, F, size=8)
             if kind == "rusinkiewicz_curvature":
                 allowed |= _all_faces_skipped(V, F)
             rows = bad.reshape(n, -1).any(axis=1)

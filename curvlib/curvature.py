@@ -97,9 +97,9 @@ def curvature(V, F, method="rusinkiewicz", **options):
     normal is undefined because the normals of their faces cancel, e.g. two
     faces back to back or a pinch between oppositely oriented parts;
     "rusinkiewicz" also where all faces are slivers too thin for its
-    per-face fit; "quadric" and "jet" also where the fit is singular or
-    has too few points, e.g. in components of fewer than 8 vertices, or 11
-    for "jet" of degree 3). "cotan" and "dihedral" give 0 at unreferenced
+    per-face fit; "quadric" also where the fit is singular or has too few
+    points, e.g. in components of fewer than 8 vertices, and "jet" where
+    even the quadric it falls back to is). "cotan" and "dihedral" give 0 at unreferenced
     vertices and raise where a vertex's dual cell has zero area (all its
     faces degenerate) or where the faces are inconsistently oriented.
 

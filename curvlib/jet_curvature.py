@@ -58,17 +58,19 @@ def jet_curvature(V, F, *, rings=2, degree=3, normals=None):
     quartic jet is singular more often than a quadric, e.g. near the
     boundary of a regular grid, where a 2-ring lies on ``degree + 1``
     parallel lines. Vertices still short of points or with a singular fit
-    get a second attempt with 3 rings more than their first. NaN (in
-    every output) is left at the vertices that fail that too, at
+    get a second attempt with 3 rings more than their first; where that
+    neighbourhood still supports no jet of the requested degree (too few
+    points, as in a component of fewer than ``k + 2`` vertices, or a
+    singular design: an icosahedron's 11 neighbours span a rank-7 cubic
+    design, a strip two vertices wide a singular quartic one), the next
+    lower degree is fitted to the same points, down to the quadric
+    (degree 2). NaN (in every output) is left where even the quadric
+    cannot be fitted (components of fewer than 7 vertices, e.g. a
+    tetrahedron or an octahedron, or all points on a line), at
     unreferenced vertices and where the vertex normal is undefined (or
-    given as zero): components too small for the fit (fewer than
-    ``k + 2`` vertices: 7, 11, 16 for degree 2, 3, 4, e.g. a tetrahedron
-    or an octahedron) and, rarely, larger ones without enough distinct
-    points (an icosahedron at degree 3: its 11 neighbours span a rank-7
-    cubic design; a strip two vertices wide at degree 4). The second
-    attempt is the one difference from :func:`quadric_curvature` at
-    ``degree=2``: where the quadric fit is singular, the grown one may not
-    be (a value instead of NaN). Boundary vertices are fitted to the
+    given as zero). The second attempt is the one difference from
+    :func:`quadric_curvature` at ``degree=2``: where the quadric fit is
+    singular, the grown one may not be (a value instead of NaN). Boundary vertices are fitted to the
     one-sided neighbourhood they have (less accurate, not NaN). Two
     threads share the fits on large meshes.
 
@@ -158,6 +160,20 @@ def jet_curvature(V, F, *, rings=2, degree=3, normals=None):
         won = cand[rvalid[cand]]
         s11[won], s12[won], s22[won] = r11[won], r12[won], r22[won]
         valid[won] = True
+        # where even the grown neighbourhood supports no jet of this degree (too few points, or a
+        # singular design such as an icosahedron's at degree 3), the next lower degree that fits is
+        # used on the same points, down to the quadric
+        d = degree
+        while d > 2:
+            d -= 1
+            rest = retry[~valid[retry]]
+            cand = rest[counts[rest] - 1 >= layout(d)["n"] + 1]
+            if not len(cand):
+                continue
+            (r11, r12, r22), rvalid = fit_all(V, starts, counts, indices, cand, T1, T2, N, d)
+            won = cand[rvalid[cand]]
+            s11[won], s12[won], s22[won] = r11[won], r12[won], r22[won]
+            valid[won] = True
     kmin, kmax, dmin, dmax = principal_from_tensor(s11, s12, s22, T1, T2)
     return result(kmin, kmax, dmin, dmax, valid)
 

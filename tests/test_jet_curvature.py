@@ -282,15 +282,18 @@ def test_nan_only_where_documented():
     c = curvlib.jet_curvature(V, F)
     assert all(np.isnan(x).all() for x in c)
     # an icosahedron: 11 neighbours, but the antipode sits at u = v = 0 (a zero row) and the other
-    # 10 lie on two 5-fold circles: the cubic design matrix has rank 7 < 9, singular (NaN); the
-    # quadric (degree 2) is fine, from the 1-ring grown to the whole mesh
+    # 10 lie on two 5-fold circles: the cubic design matrix has rank 7 < 9, singular; the jet is
+    # lowered to the quadric, which is fine on the same points (the whole mesh)
     s = curvlib.shapes.icosphere(0)
     N = curvlib.vertex_normals(s.V, s.F, "angle")
     T1, T2 = curvlib._tensor_frames.tangent_frames(N)
     u, v = (s.V[1:] - s.V[0]) @ T1[0], (s.V[1:] - s.V[0]) @ T2[0]
     assert np.linalg.matrix_rank(np.c_[u, v, u * u, u * v, v * v, u ** 3, u * u * v, u * v * v, v ** 3]) == 7
-    assert np.isnan(curvlib.jet_curvature(s.V, s.F).kmin).all()
-    assert np.isnan(curvlib.jet_curvature(s.V, s.F, degree=4).kmin).all()    # 14 unknowns, 11 points
+    q = curvlib.quadric_curvature(s.V, s.F, rings=3)                         # the whole mesh too
+    for degree in (3, 4):                                                   # degree 4: 14 unknowns, 11 points
+        c = curvlib.jet_curvature(s.V, s.F, degree=degree)
+        np.testing.assert_allclose(c.kmin, q.kmin, rtol=1e-9)
+        np.testing.assert_allclose(c.kmax, q.kmax, rtol=1e-9)
     assert np.isfinite(curvlib.jet_curvature(s.V, s.F, degree=2, rings=1).kmin).all()
     s = curvlib.shapes.icosphere(1)     # 1-rings of 5 and 6: grown, finite for every degree
     for degree in (3, 4):
@@ -411,3 +414,21 @@ def test_conditioning_test_is_the_eigenvalue_test(degree):
     well = expected & (lam[:, 0] > 1e-6)
     want = np.array(coefs)[well][:, [2, 3, 4, 0, 1]].T
     np.testing.assert_allclose(coef[:, well], want, rtol=1e-6, atol=1e-6)
+
+
+def test_too_small_for_a_cubic_means_a_quadric_not_nan():
+    """Parts of 7 to 10 vertices cannot carry a cubic jet (9 unknowns need 10 neighbours): the jet
+    is lowered to the quadric there, so its values equal quadric_curvature's (1e-9), and NaN stays only
+    where the quadric has none (here: nowhere). A 7-vertex hexagonal cap beside a large torus."""
+    t = curvlib.shapes.torus(1.0, 0.4, 24, 12)
+    a = np.linspace(0, 2 * np.pi, 6, endpoint=False)
+    cap_V = np.r_[[[5.0, 0, 0.3]], np.c_[5 + np.cos(a), np.sin(a), np.zeros(6)]]
+    cap_F = np.array([[0, 1 + i, 1 + (i + 1) % 6] for i in range(6)]) + len(t.V)
+    V, F = np.vstack([t.V, cap_V]), np.vstack([t.F, cap_F])
+    small = np.arange(len(t.V), len(V))
+    q = curvlib.quadric_curvature(V, F)
+    for degree in (3, 4):
+        c = curvlib.jet_curvature(V, F, degree=degree)
+        assert np.isfinite(c.kmin).all() and np.isfinite(q.kmin[small]).all()
+        np.testing.assert_allclose(c.kmin[small], q.kmin[small], rtol=1e-9, atol=1e-12)
+        np.testing.assert_allclose(c.kmax[small], q.kmax[small], rtol=1e-9, atol=1e-12)

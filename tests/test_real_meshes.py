@@ -45,11 +45,6 @@ def test_every_method_finite_inside(name, method):
     assert all(len(x) == len(V) for x in c)
     inner = ~curvlib.boundary_vertices(F, len(V))
     allowed = _corrected_undefined(V, F) if method == "corrected" else np.zeros(len(V), bool)
-    if method == "jet":   # documented: a cubic jet needs 10 neighbours; the ant has parts of 7 vertices
-        from curvlib._bad_input_corpus import _small_components
-
-        allowed = _small_components(V, F, size=11)
-        assert allowed.any() if name == "ant" else True
     for x in (c.K, c.H, c.kmin, c.kmax):
         assert np.isfinite(x[inner & ~allowed]).all()
         assert np.isnan(x[allowed]).all()
