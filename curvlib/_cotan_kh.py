@@ -28,7 +28,7 @@ import numpy as np
 from . import _tol
 from .check_mesh import MeshError, _some
 from .edges import _edge_counts
-from .orientation_consistent import misoriented_edges
+from .mean_curvature import _check_oriented
 from .vertex_areas import _corner_areas_block
 
 _BLOCK = 1 << 15  # faces per block: the ~30 (block,) float64 temporaries fit in a 1-2 MB cache
@@ -159,15 +159,8 @@ def cotan_kh(V, F, area="mixed"):
 def _finish(F, FT, area, S, counts):
     """K and H from the vertex sums `S` and the ``_edge_counts`` of the mesh, or the MeshError."""
     n = S.shape[1]
-    Eu, count, forward = counts
-    if ((count == 2) & (forward != 1)).any():
-        bad = misoriented_edges(F)
-        raise MeshError(
-            f"the faces are not consistently oriented: {len(bad.edge)} edge(s) are traversed in the same "
-            f"direction by both their faces, e.g. edge {bad.E[0].tolist()} of faces {bad.faces[0].tolist()} "
-            f"(faces {_some(np.unique(bad.faces))}); mean curvature has no sign there. "
-            "Fix with F = curvlib.oriented_faces(F, V)"
-        )
+    _check_oriented(F, counts)
+    Eu, count, _ = counts
     A = S[_AREA]
     referenced = np.bincount(FT.ravel(), minlength=n) > 0
     zero = referenced & ~(A > 0)

@@ -107,8 +107,8 @@ def mean_curvature(V, F, *, method="cotan", integrated=False, area="mixed"):
     return _mean_curvature(V, F, method, integrated, area, corners(V, F), _edge_counts(F))
 
 
-def _mean_curvature(V, F, method, integrated, area, c, counts):
-    """:func:`mean_curvature` of a checked mesh from shared corners and ``_edge_counts``."""
+def _check_oriented(F, counts):
+    """Raise the MeshError for inconsistently oriented faces, from ``_edge_counts(F)``."""
     _, count, forward = counts
     if ((count == 2) & (forward != 1)).any():  # misoriented: both half-edges the same way
         bad = misoriented_edges(F)
@@ -118,6 +118,11 @@ def _mean_curvature(V, F, method, integrated, area, c, counts):
             f"(faces {_some(np.unique(bad.faces))}); mean curvature has no sign there. "
             "Fix with F = curvlib.oriented_faces(F, V)"
         )
+
+
+def _mean_curvature(V, F, method, integrated, area, c, counts):
+    """:func:`mean_curvature` of a checked mesh from shared corners and ``_edge_counts``."""
+    _check_oriented(F, counts)
     n = len(V)
     if method == "cotan":
         N = _vertex_normals(c, F, n, "max")

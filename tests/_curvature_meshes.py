@@ -23,6 +23,13 @@ def _surface(name):
 
 
 @functools.lru_cache(maxsize=None)
+def rotation(rng):
+    """A random proper rotation (det +1)."""
+    Q, R = np.linalg.qr(rng.normal(size=(3, 3)))
+    Q = Q * np.sign(np.diag(R))
+    return Q if np.linalg.det(Q) > 0 else -Q
+
+
 def cylinder(res=12):
     """Cylinder of radius 2, height 2, well-proportioned grid (3 res x res); truth kmin 0, kmax 1/2."""
     return curvlib.shapes.sample(_surface("cylinder"), ((0, 2 * np.pi), (-1, 1)), (5 * res, res), periodic=(True, False))

@@ -6,15 +6,9 @@ import pytest
 
 import curvlib
 
-from ._curvature_meshes import check_frames, torus
+from ._curvature_meshes import check_frames, rotation as _rotation, torus
 
 TENSOR = ("taubin", "rusinkiewicz", "quadric", "normal_cycle", "corrected", "jet")
-
-
-def _rotation(rng):
-    Q, R = np.linalg.qr(rng.normal(size=(3, 3)))
-    Q = Q * np.sign(np.diag(R))
-    return Q if np.linalg.det(Q) > 0 else -Q
 
 
 @pytest.fixture(scope="module")

@@ -15,7 +15,7 @@ import scipy.sparse as sp
 
 import curvlib
 
-from ._curvature_meshes import check_cylinder, check_frames
+from ._curvature_meshes import check_cylinder, check_frames, rotation as _rotation
 
 RES = (16, 32, 64)
 
@@ -213,12 +213,6 @@ def test_cylinder():
 
 
 # --------------------------------------------------------------------------- invariants
-
-def _rotation(rng):
-    Q, R = np.linalg.qr(rng.normal(size=(3, 3)))
-    Q = Q * np.sign(np.diag(R))
-    return Q if np.linalg.det(Q) > 0 else -Q
-
 
 @pytest.fixture(scope="module")
 def irregular():
