@@ -5,6 +5,8 @@ import re
 
 import numpy as np
 
+import curvlib
+
 README = pathlib.Path(__file__).resolve().parents[1] / "README.md"
 
 
@@ -22,3 +24,9 @@ def test_readme_example_runs_and_its_number_holds(capsys):
     # the comment says "about 0.009": keep it true to one significant digit
     assert 0.0085 <= printed < 0.0095
     assert np.isfinite(scope["K"]).all()
+
+
+def test_readme_lists_every_method():
+    text = README.read_text()
+    listed = re.search(r"`curvlib\.METHODS`: (.*?)\)", text, flags=re.S).group(1)
+    assert re.findall(r"`(\w+)`", listed) == list(curvlib.METHODS)
