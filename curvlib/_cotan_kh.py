@@ -1,4 +1,5 @@
-"""Angle-defect K and cotangent H in one pass over the faces (private; ``curvature(method="cotan")``).
+"""Angle-defect K and cotangent H in one pass over the faces (private; ``curvature(method="cotan")``,
+and ``"dihedral"`` with the edge formula's H from :mod:`curvlib._dihedral_h`).
 
 The same quantities as :func:`curvlib.gaussian_curvature` and
 :func:`curvlib.mean_curvature` (``method="cotan"``), computed together for
@@ -26,6 +27,7 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 
 from . import _tol
+from ._dihedral_h import dihedral_hint
 from .check_mesh import MeshError, _some
 from .edges import _edge_counts
 from .mean_curvature import _check_oriented
@@ -129,8 +131,8 @@ def _vertex_sums(VT, FT, n, area, start=0, stop=None):
     return S
 
 
-def cotan_kh(V, F, area="mixed"):
-    """``(K, H)``: pointwise angle-defect K and cotan H of a checked, non-empty mesh.
+def cotan_kh(V, F, area="mixed", h="cotan"):
+    """``(K, H)``: pointwise angle-defect K and cotan (or, with ``h="dihedral"``, dihedral) H of a checked, non-empty mesh.
 
     `area` is one of ``VERTEX_AREA_KINDS`` (checked by the caller). Raises
     the same :class:`MeshError` as the composable functions (inconsistent
@@ -150,14 +152,19 @@ def cotan_kh(V, F, area="mixed"):
         with ThreadPoolExecutor(max_workers=2) as pool:
             counts = pool.submit(_edge_counts, F)
             first = pool.submit(_vertex_sums, VT, FT, n, area, 0, half)
+            Hint = pool.submit(dihedral_hint, VT, FT, n) if h == "dihedral" else None
             S = _vertex_sums(VT, FT, n, area, half, m)
             S += first.result()
-            return _finish(F, FT, area, S, counts.result())
-    return _finish(F, FT, area, _vertex_sums(VT, FT, n, area), _edge_counts(F))
+            return _finish(F, FT, area, S, counts.result(), None if Hint is None else Hint.result())
+    Hint = dihedral_hint(VT, FT, n) if h == "dihedral" else None
+    return _finish(F, FT, area, _vertex_sums(VT, FT, n, area), _edge_counts(F), Hint)
 
 
-def _finish(F, FT, area, S, counts):
-    """K and H from the vertex sums `S` and the ``_edge_counts`` of the mesh, or the MeshError."""
+def _finish(F, FT, area, S, counts, Hint=None):
+    """K and H from the vertex sums `S` and the ``_edge_counts`` of the mesh, or the MeshError.
+
+    `Hint`: the integrated H to use instead of the cotangent one (the dihedral formula).
+    """
     n = S.shape[1]
     _check_oriented(F, counts)
     Eu, count, _ = counts
@@ -169,12 +176,13 @@ def _finish(F, FT, area, S, counts):
             f"vertices {_some(np.flatnonzero(zero))} have a {area} dual cell of area <= 0, "
             "so their pointwise curvature is undefined (use integrated=True, or area='mixed')"
         )
-    # mean curvature: -(L V) = G / 2 projected on the unit Max normal, halved
-    NM = S[_W:_W + 3]
-    norm = np.sqrt(np.einsum("kn,kn->n", NM, NM))
-    good = norm > 1e-14 * S[_ABSW]
-    Hint = 0.25 * np.einsum("kn,kn->n", S[_G:_G + 3], NM) / np.where(good, norm, 1.0)
-    Hint *= good
+    if Hint is None:
+        # mean curvature: -(L V) = G / 2 projected on the unit Max normal, halved
+        NM = S[_W:_W + 3]
+        norm = np.sqrt(np.einsum("kn,kn->n", NM, NM))
+        good = norm > 1e-14 * S[_ABSW]
+        Hint = 0.25 * np.einsum("kn,kn->n", S[_G:_G + 3], NM) / np.where(good, norm, 1.0)
+        Hint *= good
     # Gaussian curvature: angle defect, 0 at boundary and unreferenced vertices
     defect = 2.0 * np.pi - S[_THETA]
     boundary = np.bincount(Eu[count == 1].ravel(), minlength=n) > 0

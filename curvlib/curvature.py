@@ -18,10 +18,10 @@ METHODS = ("cotan", "dihedral", "taubin", "rusinkiewicz", "quadric", "normal_cyc
 def _from_hk(V, F, method, area="mixed"):
     from .principal_curvatures_from_hk import principal_curvatures_from_hk
 
-    if method == "cotan" and area in VERTEX_AREA_KINDS and len(F):
+    if area in VERTEX_AREA_KINDS and len(F):
         # the same values as the two public calls below, in one fused pass over the
         # faces (V, F already checked by curvature())
-        K, H = cotan_kh(V, F, area)
+        K, H = cotan_kh(V, F, area, h=method)
     else:
         H = mean_curvature(V, F, method=method, area=area)
         K = gaussian_curvature(V, F, area=area)

@@ -4,9 +4,9 @@ import numpy as np
 
 from ._corners import corners, dot3
 from .check_mesh import MeshError, _some, check_mesh
+from ._dihedral_h import dihedral_hint
 from .cotan_laplacian import _area_gradient, _corner_cotangents
-from .dihedral_angles import dihedral_angles
-from .edges import _edge_counts, edges
+from .edges import _edge_counts
 from .orientation_consistent import misoriented_edges
 from .vertex_areas import VERTEX_AREA_KINDS, _vertex_areas, vertex_areas
 from .vertex_normals import _vertex_normals
@@ -129,9 +129,7 @@ def _mean_curvature(V, F, method, integrated, area, c, counts):
         cot, _ = _corner_cotangents(c)
         Hint = 0.5 * dot3(_area_gradient(cot, c, F, n).T, N.T)
     else:
-        E = edges(F).E
-        w = 0.25 * np.linalg.norm(V[E[:, 1]] - V[E[:, 0]], axis=1) * dihedral_angles(V, F)
-        Hint = np.bincount(E[:, 0], weights=w, minlength=n) + np.bincount(E[:, 1], weights=w, minlength=n)
+        Hint = dihedral_hint(np.ascontiguousarray(V.T), np.ascontiguousarray(F.T), n)
     if integrated:
         return Hint
     A = _vertex_areas(c, F, n, area)

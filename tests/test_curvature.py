@@ -135,16 +135,17 @@ def test_errors():
         curvlib.curvature(s.V[:, :2], s.F)
 
 
-def _composable_kh(V, F, area):
-    """``curvature(method="cotan")``'s K and H by the two composable public functions, or the error they raise."""
+def _composable_kh(V, F, area, method="cotan"):
+    """``curvature(method=...)``'s K and H by the two composable public functions, or the error they raise."""
     try:
-        return curvlib.gaussian_curvature(V, F, area=area), curvlib.mean_curvature(V, F, area=area)
+        return curvlib.gaussian_curvature(V, F, area=area), curvlib.mean_curvature(V, F, area=area, method=method)
     except curvlib.MeshError as err:
         return err
 
 
+@pytest.mark.parametrize("method", ["cotan", "dihedral"])
 @pytest.mark.parametrize("area", ["mixed", "barycentric", "circumcentric"])
-def test_fused_cotan_path_equals_the_composable_functions(area):
+def test_fused_cotan_path_equals_the_composable_functions(area, method):
     """curvature(method="cotan") computes K and H in one fused pass (curvlib._cotan_kh); it must
     give what gaussian_curvature and mean_curvature give, on regular, irregular, open, degenerate
     and invalid meshes (the bad-input corpus), errors included.
@@ -165,9 +166,9 @@ def test_fused_cotan_path_equals_the_composable_functions(area):
     meshes += [(c.name, c.V, c.F) for c in array_cases()]
     compared = raised = 0
     for name, V, F in meshes:
-        want = _composable_kh(V, F, area)
+        want = _composable_kh(V, F, area, method)
         try:
-            got = curvlib.curvature(V, F, "cotan", area=area)
+            got = curvlib.curvature(V, F, method, area=area)
         except curvlib.MeshError as err:
             assert isinstance(want, curvlib.MeshError), (name, err)
             assert str(err) == str(want), name
@@ -184,8 +185,9 @@ def test_fused_cotan_path_equals_the_composable_functions(area):
     assert compared >= 20 and raised >= 5, (compared, raised)
 
 
+@pytest.mark.parametrize("method", ["cotan", "dihedral"])
 @pytest.mark.parametrize("block, threaded, local", [(64, 0, 4), (64, 0, 0), (50, 10**9, 4)])
-def test_fused_cotan_path_blocking_and_threads(monkeypatch, block, threaded, local):
+def test_fused_cotan_path_blocking_and_threads(monkeypatch, block, threaded, local, method):
     """The fused K, H pass splits the faces into blocks, sums a block locally when its vertices
     span a narrow index range and stores it otherwise, and uses two threads on large meshes:
     every split gives the composable functions' values (tiny blocks, forced threads, forced
@@ -199,8 +201,8 @@ def test_fused_cotan_path_blocking_and_threads(monkeypatch, block, threaded, loc
     t = curvlib.shapes.torus(n_major=20)
     cap = curvlib.shapes.spherical_cap(3)
     for V, F in [(t.V, t.F), (t.V, t.F[rng.permutation(len(t.F))]), (cap.V, cap.F)]:
-        K, H = _composable_kh(V, F, "mixed")
-        c = curvlib.curvature(V, F, "cotan")
+        K, H = _composable_kh(V, F, "mixed", method)
+        c = curvlib.curvature(V, F, method)
         A = curvlib.vertex_areas(V, F)
         np.testing.assert_allclose(c.H, H, rtol=0, atol=1e-12 * np.abs(H).max())
         np.testing.assert_allclose(c.K * A, K * A, rtol=0, atol=1e-12)

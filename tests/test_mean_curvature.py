@@ -158,3 +158,31 @@ def test_non_manifold_vertex_two_tetrahedra_touching():
     Hc = curvlib.mean_curvature(V, F, integrated=True)
     assert np.isfinite(Hc).all() and abs(Hc[0]) < 1e-15
     np.testing.assert_allclose(Hc[1:4], curvlib.mean_curvature(T, Ft, integrated=True)[1:], rtol=1e-14)
+
+
+def test_dihedral_h_equals_the_edge_sum_on_every_corpus_mesh():
+    """mean_curvature(method="dihedral") sums l theta / 8 per half-edge (curvlib._dihedral_h); it must
+    equal the definition, sum over the unique edges at v of l_e theta_e / 4 with dihedral_angles, on
+    regular, irregular, open and awkward meshes (1e-12 relative to the largest value, measured 1e-15)."""
+    from ._bad_corpus import array_cases
+
+    rng = np.random.default_rng(2)
+    s = curvlib.shapes.icosphere(3)
+    t = curvlib.shapes.torus(n_major=20)
+    meshes = [(s.V + 0.02 * rng.normal(size=s.V.shape), s.F), (t.V, t.F[rng.permutation(len(t.F))])]
+    cap = curvlib.shapes.spherical_cap(3)
+    meshes.append((cap.V, cap.F))
+    meshes += [(c.V, c.F) for c in array_cases()]
+    compared = 0
+    for V, F in meshes:
+        try:
+            V, F = curvlib.check_mesh(V, F)
+            got = curvlib.mean_curvature(V, F, method="dihedral", integrated=True)
+        except curvlib.MeshError:
+            continue
+        E = curvlib.edges(F).E
+        w = 0.25 * np.linalg.norm(V[E[:, 1]] - V[E[:, 0]], axis=1) * curvlib.dihedral_angles(V, F)
+        want = np.bincount(E[:, 0], weights=w, minlength=len(V)) + np.bincount(E[:, 1], weights=w, minlength=len(V))
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-12 * max(np.abs(want).max(), 1e-300))
+        compared += 1
+    assert compared >= 20
