@@ -48,3 +48,30 @@ def test_hk_option():
     np.testing.assert_allclose(c.H, (c.kmin + c.kmax) / 2)
     with pytest.raises(curvlib.MeshError, match="unknown hk 'both'; choose one of measures, tensor"):
         curvlib.corrected_curvature(s.V, s.F, hk="both")
+
+
+@pytest.mark.parametrize("rings", [1, 2])
+def test_blocked_measures_equal_the_plain_formulas(rings):
+    """The blocked, coordinate-major measures (symmetrised anisotropic part only) summed per vertex
+    equal the plain whole-array formulas of _face_measures summed through face_star, on a noisy
+    sphere and an open cap (1e-12 relative; measured 1e-15)."""
+    from curvlib._tensor_frames import face_star, principal_from_tensor, tangent_frames
+
+    mod = sys.modules["curvlib.corrected_curvature"]     # the module (the name is the function)
+    rng = np.random.default_rng(6)
+    s = curvlib.shapes.icosphere(3)
+    cap = curvlib.shapes.spherical_cap(3)
+    for V, F in [(s.V + 0.02 * rng.normal(size=s.V.shape), s.F), (cap.V, cap.F)]:
+        U = curvlib.vertex_normals(V, F, weighting="max")
+        mu0, mu1, mu2, muXY = mod._face_measures(V, F, U)
+        S = face_star(F, len(V), rings) @ np.c_[mu0, mu1, mu2, muXY.reshape(-1, 9)]
+        M = S[:, 3:].reshape(-1, 3, 3)
+        M = 0.5 * (M + np.swapaxes(M, 1, 2))
+        T1, T2 = tangent_frames(U)
+        ab = [-np.einsum("ni,nij,nj->n", P, M, Q) / S[:, 0] for P, Q in ((T1, T1), (T1, T2), (T2, T2))]
+        kmin, kmax, _, _ = principal_from_tensor(*ab, T1, T2)
+        c = curvlib.corrected_curvature(V, F, rings=rings)
+        np.testing.assert_allclose(c.H, S[:, 1] / (2 * S[:, 0]), rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(c.K, S[:, 2] / S[:, 0], rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(c.kmin, kmin, rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(c.kmax, kmax, rtol=1e-12, atol=1e-12)
