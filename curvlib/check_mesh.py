@@ -98,11 +98,14 @@ def _check_vertices(V):
         hint = " (2D points? append a zero z-column: np.c_[V, np.zeros(len(V))])" if arr.ndim == 2 and arr.shape[1] == 2 else ""
         raise MeshError(f"V must have shape (n, 3); got shape {arr.shape}{hint}")
     arr = np.ascontiguousarray(arr, dtype=np.float64)
-    bad = ~np.isfinite(arr).all(axis=1)
-    if bad.any():
-        idx = np.flatnonzero(bad)
+    # per-coordinate extremes by 1-D reductions (an axis-0 reduction of an (n, 3) array is several
+    # times slower); NaN propagates through min and max, so finite extremes mean finite coordinates
+    lo = np.array([arr[:, k].min() for k in range(3)])
+    hi = np.array([arr[:, k].max() for k in range(3)])
+    if not (np.isfinite(lo).all() and np.isfinite(hi).all()):
+        idx = np.flatnonzero(~np.isfinite(arr).all(axis=1))
         raise MeshError(f"V has non-finite (NaN or inf) coordinates at {_count(len(idx), 'vertex', 'vertices')}: {_some(idx)}")
-    big, span = float(np.abs(arr).max()), float((arr.max(axis=0) - arr.min(axis=0)).max())
+    big, span = float(max(np.abs(lo).max(), np.abs(hi).max())), float((hi - lo).max())
     if big > _tol.COORDINATE_LIMIT or 0 < span < 1 / _tol.COORDINATE_LIMIT:
         what = f"coordinates up to {big:.3g}" if big > _tol.COORDINATE_LIMIT else f"a mesh spanning only {span:.3g}"
         raise MeshError(f"V has {what}: outside the range curvlib can compute with in float64 (a mesh must fit in "
