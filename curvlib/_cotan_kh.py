@@ -28,10 +28,9 @@ import numpy as np
 
 from . import _tol
 from ._dihedral_h import dihedral_hint
-from .check_mesh import MeshError, _some
 from .edges import _edge_counts
 from .mean_curvature import _check_oriented
-from .vertex_areas import _corner_areas_block
+from .vertex_areas import _corner_areas_block, _referenced_with_area
 
 _BLOCK = 1 << 15  # faces per block: the ~30 (block,) float64 temporaries fit in a 1-2 MB cache
 _THREADED = 1 << 16  # from this many faces on, two threads share the work
@@ -169,13 +168,7 @@ def _finish(F, FT, area, S, counts, Hint=None):
     _check_oriented(F, counts)
     Eu, count, _ = counts
     A = S[_AREA]
-    referenced = np.bincount(FT.ravel(), minlength=n) > 0
-    zero = referenced & ~(A > 0)
-    if zero.any():
-        raise MeshError(
-            f"vertices {_some(np.flatnonzero(zero))} have a {area} dual cell of area <= 0, "
-            "so their pointwise curvature is undefined (use integrated=True, or area='mixed')"
-        )
+    referenced = _referenced_with_area(FT, A, area)
     if Hint is None:
         # mean curvature: -(L V) = G / 2 projected on the unit Max normal, halved
         NM = S[_W:_W + 3]

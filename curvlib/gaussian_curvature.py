@@ -4,9 +4,9 @@ import numpy as np
 
 from ._corners import corners
 from .angle_defect import _defect
-from .check_mesh import MeshError, _some, check_mesh
+from .check_mesh import check_mesh
 from .internal_angles import _internal_angles
-from .vertex_areas import VERTEX_AREA_KINDS, _vertex_areas, vertex_areas
+from .vertex_areas import VERTEX_AREA_KINDS, _referenced_with_area, _vertex_areas, vertex_areas
 
 __all__ = ["gaussian_curvature"]
 
@@ -77,13 +77,7 @@ def _gaussian_curvature(V, F, integrated, area, c, counts=None):
     if integrated:
         return defect
     A = _vertex_areas(c, F, len(V), area)
-    referenced = np.bincount(F.ravel(), minlength=len(V)) > 0
-    bad = referenced & ~(A > 0)
-    if bad.any():
-        raise MeshError(
-            f"vertices {_some(np.flatnonzero(bad))} have a {area} dual cell of area <= 0, "
-            "so their pointwise curvature is undefined (use integrated=True, or area='mixed')"
-        )
+    referenced = _referenced_with_area(F, A, area)
     K = np.zeros(len(V))
     K[referenced] = defect[referenced] / A[referenced]
     return K

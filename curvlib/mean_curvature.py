@@ -8,7 +8,7 @@ from ._dihedral_h import dihedral_hint
 from .cotan_laplacian import _area_gradient, _corner_cotangents
 from .edges import _edge_counts
 from .orientation_consistent import misoriented_edges
-from .vertex_areas import VERTEX_AREA_KINDS, _vertex_areas, vertex_areas
+from .vertex_areas import VERTEX_AREA_KINDS, _referenced_with_area, _vertex_areas, vertex_areas
 from .vertex_normals import _vertex_normals
 
 __all__ = ["mean_curvature", "MEAN_CURVATURE_METHODS"]
@@ -133,13 +133,7 @@ def _mean_curvature(V, F, method, integrated, area, c, counts):
     if integrated:
         return Hint
     A = _vertex_areas(c, F, n, area)
-    referenced = np.bincount(F.ravel(), minlength=n) > 0
-    zero = referenced & ~(A > 0)
-    if zero.any():
-        raise MeshError(
-            f"vertices {_some(np.flatnonzero(zero))} have a {area} dual cell of area <= 0, "
-            "so their pointwise mean curvature is undefined (use integrated=True, or area='mixed')"
-        )
+    referenced = _referenced_with_area(F, A, area, "mean curvature")
     H = np.zeros(n)
     H[referenced] = Hint[referenced] / A[referenced]
     return H

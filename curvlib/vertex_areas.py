@@ -4,7 +4,7 @@ import numpy as np
 
 from . import _tol
 from ._corners import corner_sum, corners
-from .check_mesh import MeshError, check_mesh
+from .check_mesh import MeshError, _some, check_mesh
 
 __all__ = ["vertex_areas", "corner_areas", "VERTEX_AREA_KINDS"]
 
@@ -130,6 +130,19 @@ def vertex_areas(V, F, kind="mixed"):
         raise MeshError(f"unknown vertex area kind {kind!r}; choose one of {', '.join(VERTEX_AREA_KINDS)}")
     V, F = check_mesh(V, F)
     return _vertex_areas(corners(V, F), F, len(V), kind)
+
+
+def _referenced_with_area(F, A, kind, what="curvature"):
+    """The referenced vertices (an (n,) mask) of a mesh whose dual cells `A` are all positive there,
+    or the MeshError that names the vertices without (`what` names the pointwise quantity)."""
+    referenced = np.bincount(np.asarray(F).ravel(), minlength=len(A)) > 0
+    zero = referenced & ~(A > 0)
+    if zero.any():
+        raise MeshError(
+            f"vertices {_some(np.flatnonzero(zero))} have a {kind} dual cell of area <= 0, "
+            f"so their pointwise {what} is undefined (use integrated=True, or area='mixed')"
+        )
+    return referenced
 
 
 def _vertex_areas(c, F, n, kind):
