@@ -372,8 +372,6 @@ def _arrays(result):
 
 def check_result(kind, result, V, F):
     """The problems with a result (an empty list if none): wrong lengths, undocumented NaN."""
-    import scipy.sparse as sp
-
     V = np.asarray(V, dtype=float)
     F = np.asarray(F, dtype=np.int64)
     n, m = len(V), len(F)

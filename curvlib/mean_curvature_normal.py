@@ -1,7 +1,5 @@
 """The integrated mean curvature normal: the gradient of total area (Proposition 5.7)."""
 
-import numpy as np
-
 from .check_mesh import check_mesh
 from ._corners import corners
 from .cotan_laplacian import _area_gradient, _corner_cotangents

@@ -4,7 +4,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse import csgraph
 
-from .check_mesh import MeshError, _check_face_array, check_mesh
+from .check_mesh import _check_face_array, check_mesh
 from .edges import edges
 from .orientation_consistent import _edge_face_pairs
 

@@ -4,7 +4,7 @@ import numpy as np
 
 from ._quadric_fit import angle_normals, face_sharing, fit_all, grow
 from ._tensor_frames import check_normals, check_rings, principal_from_tensor, result, tangent_frames
-from .check_mesh import MeshError, check_mesh
+from .check_mesh import check_mesh
 
 __all__ = ["quadric_curvature"]
 

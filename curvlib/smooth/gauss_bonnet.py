@@ -8,7 +8,6 @@ to their left (seen from the side the normal points to),
 
 from typing import NamedTuple
 
-import numpy as np
 import sympy as sp
 from scipy import integrate as _integrate
 from scipy.special import roots_legendre

@@ -6,7 +6,7 @@ import numpy as np
 import sympy as sp
 
 from ..check_mesh import MeshError
-from ._simplify import drop_abs, sqrt_of, tidy
+from ._simplify import sqrt_of, tidy
 
 __all__ = ["ParametricSurface", "graph", "surface_of_revolution"]
 
