@@ -13,6 +13,7 @@ imported on demand.
 
 # validation
 from .check_mesh import MeshError, check_mesh
+from ._warnings import MeshWarning
 
 # mesh elements: lengths, angles, areas, topology
 from .edge_lengths import edge_lengths
@@ -68,7 +69,7 @@ from .heat_geodesic_distance import heat_geodesic_distance
 __version__ = "0.1.0"
 
 __all__ = [
-    "MeshError", "check_mesh",
+    "MeshError", "MeshWarning", "check_mesh",
     "edge_lengths", "internal_angles", "internal_angles_intrinsic", "face_areas",
     "VERTEX_AREA_KINDS", "corner_areas", "vertex_areas", "EdgeTopology", "edges",
     "boundary_edge_count", "boundary_vertices", "boundary_loops", "euler_characteristic",
