@@ -1,21 +1,24 @@
 """Mean curvature flow of a triangle mesh: explicit, implicit (Desbrun) and conformalised (Kazhdan)."""
 
 import sys
+import warnings
 
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from .check_mesh import MeshError, _some, check_mesh
+from .check_mesh import MeshError, _count, _some, check_mesh
 from .cotan_laplacian import cotan_laplacian
 from .mass_matrix import mass_matrix
 
-__all__ = ["MeanCurvatureFlow", "mean_curvature_flow", "FLOW_SCHEMES", "FLOW_NORMALIZATIONS"]
+__all__ = ["MeanCurvatureFlow", "mean_curvature_flow", "FLOW_SCHEMES", "FLOW_NORMALIZATIONS", "FLOW_ON_DEGENERATE"]
 
 #: The time-stepping schemes of :func:`mean_curvature_flow`.
 FLOW_SCHEMES = ("explicit", "implicit", "conformal")
 #: The normalisations applied after each step (``None``: none).
 FLOW_NORMALIZATIONS = (None, "area", "volume")
+#: What a step does when it degenerates the mesh (see :class:`MeanCurvatureFlow`).
+FLOW_ON_DEGENERATE = ("raise", "warn", "ignore")
 
 #: A face whose area, relative to its initial area, falls below this fraction of
 #: the whole mesh's area ratio ``A(t) / A(0)`` has collapsed (the step raises).
@@ -64,28 +67,50 @@ class MeanCurvatureFlow:
 
     What is reused: the connectivity, the face and edge lists and, for
     ``"conformal"``, the assembled ``L0`` (a step rewrites only the diagonal
-    of ``M - dt L0`` and refactorises it). With ``fixed=True`` (``"implicit"``
-    or ``"conformal"``) the operator is frozen at the initial mesh, ``(M0 -
-    dt L0) X' = M0 X`` (Desbrun et al.'s linear smoothing), and factorised
-    once, so a step is two triangular solves; for ``"explicit"``,
-    ``fixed=True`` keeps ``M0^-1 L0``.
+    of ``M - dt L0`` and refactorises it). With ``freeze_operator=True``
+    (``"implicit"`` or ``"conformal"``) the operator is frozen at the initial
+    mesh, ``(M0 - dt L0) X' = M0 X`` (Desbrun et al.'s linear smoothing), and
+    factorised once, so a step is two triangular solves; for ``"explicit"``,
+    ``freeze_operator=True`` keeps ``M0^-1 L0``. (The old name of this
+    option, ``fixed``, still works and emits a :class:`DeprecationWarning`.)
+
+    Held vertices: the vertices in `fixed_vertices` (``"boundary"``: every
+    vertex on a boundary edge) and every unreferenced vertex keep their
+    positions. They are Dirichlet conditions of the solve, not a reset after
+    it: with ``U`` the moving and ``C`` the held vertices, the implicit step
+    solves ``(M - dt L)_UU X'_U = M_UU X_U + dt L_UC X_C``, and the explicit
+    step moves only the rows of ``U``. Held vertices cannot be combined with
+    a normalisation (it moves every vertex), except unreferenced ones, which
+    the normalisation leaves alone.
 
     After every step the positions are checked: a non-finite coordinate, a
     face whose area has collapsed (its area ratio ``a_f(t) / a_f(0)`` below
     ``1e-6`` times the mesh's ratio ``A(t) / A(0)``, so a uniformly shrinking
-    sphere is fine), a face whose normal turned by more than 90 degrees in one
-    step (it passed through zero area) or a failed solve raise a
-    :class:`MeshError` naming the step and the faces, instead of returning
-    NaNs. The error carries ``step`` (the failing step, counted from 1),
-    ``faces`` (indices) and ``X`` (the last good positions).
+    sphere is fine) or a face whose normal turned by more than 90 degrees in
+    one step (it passed through zero area) degenerates the step. With
+    ``on_degenerate="raise"`` (default) that raises a :class:`MeshError`
+    naming the step and the faces, instead of returning NaNs; the error
+    carries ``step`` (the failing step, counted from 1), ``faces`` (indices)
+    and ``X`` (the last good positions). With ``"warn"`` or ``"ignore"`` the
+    flow goes on, as a smoothing of a scan needs to: flipped and collapsed
+    faces are kept, a vertex whose new position is not finite keeps its old
+    one, and a vertex whose mass becomes zero (all its faces degenerate)
+    is held for that step; ``"warn"`` emits one
+    :class:`curvlib.MeshWarning` per :meth:`run` (or per :meth:`step`)
+    summarising what happened, and every such step is recorded in
+    ``degenerate_steps`` as ``(step, flipped, collapsed, non_finite)``
+    counts. A failed linear solve, or a collapse of the whole mesh under a
+    normalisation, always raises.
 
     Parameters
     ----------
     V : (n, 3) float array
         Initial vertex positions (their Laplacian is ``L0``).
     F : (m, 3) int array
-        Triangles, consistently oriented. Every vertex must belong to a
-        face of positive area (``M`` must be invertible).
+        Triangles, consistently oriented. Every referenced vertex must
+        belong to a face of positive area (``M`` must be invertible on the
+        moving vertices), unless `on_degenerate` is ``"warn"`` or
+        ``"ignore"``, when such vertices are held.
     scheme : {"explicit", "implicit", "conformal"}, optional
         See above; default ``"implicit"``.
     dt : float
@@ -95,14 +120,23 @@ class MeanCurvatureFlow:
         to the initial total area (``"area"``) or enclosed volume
         (``"volume"``, closed meshes only). Default None: no normalisation,
         for every scheme (pass ``"area"`` for Kazhdan et al.'s cMCF).
-    fixed : bool, optional
+    freeze_operator : bool, optional
         Freeze the operator at the initial mesh and factorise it once.
+    fixed_vertices : None, "boundary", int array or (n,) bool array, optional
+        Vertices held in place (indices, or a mask); default None (only
+        unreferenced vertices are held).
+    on_degenerate : {"raise", "warn", "ignore"}, optional
+        What a degenerate step does (see above); default ``"raise"``.
+    fixed : bool, optional
+        Deprecated name of `freeze_operator`.
 
     Raises
     ------
     MeshError
-        For a bad mesh, scheme, dt or normalisation, a vertex without area,
-        or ``"volume"`` on a mesh with boundary or zero volume.
+        For a bad mesh, scheme, dt, normalisation, `fixed_vertices` or
+        `on_degenerate`, a referenced vertex without area (with
+        ``on_degenerate="raise"``), held vertices with a normalisation, or
+        ``"volume"`` on a mesh with boundary or zero volume.
 
     See Also
     --------
@@ -127,40 +161,71 @@ class MeanCurvatureFlow:
     True
     """
 
-    def __init__(self, V, F, *, scheme="implicit", dt, normalize=None, fixed=False):
+    def __init__(self, V, F, *, scheme="implicit", dt, normalize=None, freeze_operator=False,
+                 fixed_vertices=None, on_degenerate="raise", fixed=None):
         V, F = check_mesh(V, F)
+        if fixed is not None:
+            warnings.warn("MeanCurvatureFlow(fixed=...) is deprecated: it freezes the operator, so it is now "
+                          "called freeze_operator=...; to hold vertices in place use fixed_vertices=...",
+                          DeprecationWarning, stacklevel=2)
+            freeze_operator = fixed
         if scheme not in FLOW_SCHEMES:
             raise MeshError(f"unknown scheme {scheme!r}; choose one of {', '.join(FLOW_SCHEMES)}")
         if normalize not in FLOW_NORMALIZATIONS:
             raise MeshError(f"unknown normalize {normalize!r}; choose None, 'area' or 'volume'")
+        if on_degenerate not in FLOW_ON_DEGENERATE:
+            raise MeshError(f"unknown on_degenerate {on_degenerate!r}; choose one of {', '.join(FLOW_ON_DEGENERATE)}")
         try:
             dt = float(dt)
         except (TypeError, ValueError):
             raise MeshError(f"dt must be a positive number; got {dt!r}") from None
         if not (np.isfinite(dt) and dt > 0):
             raise MeshError(f"dt must be a positive finite number; got {dt!r}")
-        self.F, self.n, self.scheme, self.dt = F, len(V), scheme, dt
-        self.normalize, self.fixed = normalize, bool(fixed)
+        n = len(V)
+        self.F, self.n, self.scheme, self.dt = F, n, scheme, dt
+        self.normalize, self.freeze_operator = normalize, bool(freeze_operator)
+        self.on_degenerate = on_degenerate
+        self.degenerate_steps = []
         self._a0, _ = _areas_normals(V, F)
         self._A0 = float(self._a0.sum())
         if not self._A0 > 0:
             raise MeshError("the mesh has zero total area")
+        referenced = np.zeros(n, bool)
+        referenced[F.ravel()] = True
+        self._referenced = referenced
+        held = _fixed_mask(fixed_vertices, F, n)
+        if normalize is not None and (held & referenced).any():
+            raise MeshError(f"normalize={normalize!r} rescales and moves every vertex, so it cannot hold "
+                            f"fixed_vertices in place; use normalize=None with fixed_vertices")
         m = mass_matrix(V, F, "mixed").diagonal()
-        if (m <= 0).any():
-            raise MeshError(f"vertices {_some(np.flatnonzero(m <= 0))} have no area (unreferenced, or only in "
-                            "degenerate faces): the mass matrix is singular")
+        no_area = referenced & (m <= 0)
+        if no_area.any():
+            if on_degenerate == "raise":
+                raise MeshError(f"vertices {_some(np.flatnonzero(no_area))} have no area (only in degenerate "
+                                "faces): the mass matrix is singular (on_degenerate='warn' or 'ignore' holds them "
+                                "in place instead)")
+            if on_degenerate == "warn":
+                _warn(f"mean curvature flow: {_count(int(no_area.sum()), 'vertex', 'vertices')} "
+                      f"({_some(np.flatnonzero(no_area))}) lie only in degenerate faces and are held in place", 2)
+        self.held = held | ~referenced | no_area
         if normalize == "volume":
             if _has_boundary(F):
                 raise MeshError("normalize='volume' needs a closed mesh; this one has boundary edges")
             self._vol0 = _volume(V, F)
             if abs(self._vol0) <= 1e-12 * self._A0 ** 1.5:
                 raise MeshError("normalize='volume': the mesh encloses zero volume")
-        self._L0 = cotan_laplacian(V, F) if (scheme == "conformal" or fixed) else None
+        self._L0 = cotan_laplacian(V, F) if (scheme == "conformal" or self.freeze_operator) else None
         self._m0 = m
-        self._lu = None
+        self._frozen = None
         self.steps_taken = 0
-        if fixed and scheme != "explicit":
-            self._lu = self._factor(sp.diags(m) - dt * self._L0, 0)
+        self._quiet = False
+        if self.freeze_operator and scheme != "explicit":
+            self._frozen = self._implicit_system(m, self._L0, ~self.held, 0)
+
+    @property
+    def fixed(self):
+        """Deprecated alias of :attr:`freeze_operator`."""
+        return self.freeze_operator
 
     def _factor(self, A, step):
         try:
@@ -168,9 +233,28 @@ class MeanCurvatureFlow:
         except RuntimeError as err:
             raise MeshError(f"mean curvature flow step {step}: the linear solve failed ({err})") from None
 
+    def _implicit_system(self, m, L, free, step):
+        """(free indices, held indices, LU of (M - dt L)_UU, L_UC) for the Dirichlet solve."""
+        U, C = np.flatnonzero(free), np.flatnonzero(~free)
+        if len(C) == 0:
+            return U, C, self._factor(sp.diags(m) - self.dt * L, step), None
+        L = sp.csr_matrix(L)
+        LU = L[U]
+        A = sp.diags(m[U]) - self.dt * LU[:, U]
+        return U, C, (self._factor(A, step) if len(U) else None), LU[:, C]
+
+    def _solve(self, system, m, X):
+        U, C, lu, LUC = system
+        if len(C) == 0:
+            return lu.solve(m[:, None] * X)
+        Y = X.copy()
+        if len(U):
+            Y[U] = lu.solve(m[U, None] * X[U] + self.dt * (LUC @ X[C]))
+        return Y
+
     def _velocity_system(self, X, step):
         """(m, L) of the current step (m the diagonal of M)."""
-        if self.fixed:
+        if self.freeze_operator:
             return self._m0, self._L0
         m = mass_matrix(X, self.F, "mixed").diagonal()
         L = self._L0 if self.scheme == "conformal" else cotan_laplacian(X, self.F)
@@ -187,25 +271,44 @@ class MeanCurvatureFlow:
         if X.shape != (self.n, 3):
             raise MeshError(f"X must have shape ({self.n}, 3); got {X.shape}")
         try:
-            Y = self._raw_step(X, _k)
+            Y, lost = self._raw_step(X, _k)
         except MeshError:
             raise
         except (RuntimeError, ValueError, FloatingPointError) as err:
             raise self._error(_k, f"the linear solve failed ({err})", [], X) from None
+        Y, record = self._check(X, Y, _k, lost)
         Y = self._normalise(Y, _k, X)
-        self._check(X, Y, _k)
+        if self.normalize is not None:
+            Y, r2 = self._check(X, Y, _k, 0)
+            if r2 is not None:
+                record = r2 if record is None else (_k, max(record[1], r2[1]), max(record[2], r2[2]), record[3])
+        if record is not None:
+            self.degenerate_steps.append(record)
+            if self.on_degenerate == "warn" and not self._quiet:
+                _warn(_summary([record], self.scheme, self.dt), 2)
         self.steps_taken = _k
         return Y
 
     def _raw_step(self, X, k):
-        if self._lu is not None:
-            return self._lu.solve(self._m0[:, None] * X)
+        """The unchecked new positions and how many vertices were held for lack of mass."""
+        if self._frozen is not None:
+            return self._solve(self._frozen, self._m0, X), 0
         with np.errstate(all="ignore"):
             m, L = self._velocity_system(X, k)
+            free = ~self.held
+            lost = 0
+            if self.on_degenerate != "raise" and not self.freeze_operator:
+                ok = m > 0
+                lost = int((free & ~ok).sum())
+                free = free & ok
             if self.scheme == "explicit":
-                return X + self.dt * (L @ X) / m[:, None]
-            lu = self._factor(sp.diags(m) - self.dt * L, k)
-            return lu.solve(m[:, None] * X)
+                if free.all():
+                    return X + self.dt * (L @ X) / m[:, None], lost
+                Y = X.copy()
+                U = np.flatnonzero(free)
+                Y[U] += self.dt * (sp.csr_matrix(L)[U] @ X) / m[U, None]
+                return Y, lost
+            return self._solve(self._implicit_system(m, L, free, k), m, X), lost
 
     def _normalise(self, Y, k, X):
         if self.normalize is None or not np.isfinite(Y).all():
@@ -223,31 +326,44 @@ class MeanCurvatureFlow:
             if not vol * self._vol0 > 0:
                 raise self._error(k, "the enclosed volume collapsed or changed sign", np.arange(len(self.F)), X)
             s = np.cbrt(self._vol0 / vol)
-        return (Y - c) * s
+        Z = (Y - c) * s
+        if not self._referenced.all():   # unreferenced vertices stay where they are
+            Z[~self._referenced] = Y[~self._referenced]
+        return Z
 
     def _error(self, k, why, faces, X):
         faces = np.asarray(faces, dtype=np.int64)
         where = f" at faces {_some(faces)}" if len(faces) else ""
-        err = MeshError(f"mean curvature flow ({self.scheme}, dt={self.dt:g}) degenerated at step {k}: {why}{where}")
+        hint = " (on_degenerate='warn' or 'ignore' goes on past it)" if self.on_degenerate == "raise" else ""
+        err = MeshError(f"mean curvature flow ({self.scheme}, dt={self.dt:g}) degenerated at step {k}: "
+                        f"{why}{where}{hint}")
         err.step, err.faces, err.X = k, faces, X
         return err
 
-    def _check(self, X, Y, k):
+    def _check(self, X, Y, k, lost):
+        """Y with the degeneracy policy applied, and the record (or None) of what degenerated."""
+        go_on = self.on_degenerate != "raise"
         bad = ~np.isfinite(Y).all(axis=1)
-        if bad.any():
-            faces = np.flatnonzero(bad[self.F].any(axis=1))
-            raise self._error(k, f"non-finite coordinates at vertices {_some(np.flatnonzero(bad))}", faces, X)
+        nonfinite = int(bad.sum())
+        if nonfinite:
+            if not go_on:
+                faces = np.flatnonzero(bad[self.F].any(axis=1))
+                raise self._error(k, f"non-finite coordinates at vertices {_some(np.flatnonzero(bad))}", faces, X)
+            Y = Y.copy()
+            Y[bad] = X[bad]
         a, c = _areas_normals(Y, self.F)
         ratio = a / np.where(self._a0 > 0, self._a0, 1.0)
         collapsed = (self._a0 > 0) & (ratio < COLLAPSE * a.sum() / self._A0)
-        if collapsed.any():
+        if collapsed.any() and not go_on:
             raise self._error(k, f"{int(collapsed.sum())} face areas collapsed to ~0", np.flatnonzero(collapsed), X)
         _, c_prev = _areas_normals(X, self.F)
         flipped = np.einsum("ij,ij->i", c, c_prev) < 0
-        if flipped.any():
+        if flipped.any() and not go_on:
             raise self._error(k, f"{int(flipped.sum())} faces flipped over", np.flatnonzero(flipped), X)
+        counts = (int(flipped.sum()), int(collapsed.sum()), nonfinite + lost)
+        return Y, ((k,) + counts if any(counts) else None)
 
-    def run(self, X, steps, *, return_steps=False, progress=None):
+    def run(self, X, steps, *, return_steps=False, progress=None, _stacklevel=2):
         """Take `steps` steps from X; see :func:`mean_curvature_flow` for the options."""
         steps = _check_steps(steps)
         report = _progress(progress, steps)
@@ -256,15 +372,70 @@ class MeanCurvatureFlow:
             raise MeshError(f"X must have shape ({self.n}, 3); got {X.shape}")
         history = [X] if return_steps else None
         self.steps_taken = 0
-        for k in range(1, steps + 1):
-            X = self.step(X)
-            if history is not None:
-                history.append(X)
-            if report is not None:
-                report(k, X)
+        self.degenerate_steps = []
+        self._quiet = True
+        try:
+            for k in range(1, steps + 1):
+                X = self.step(X)
+                if history is not None:
+                    history.append(X)
+                if report is not None:
+                    report(k, X)
+        finally:
+            self._quiet = False
         if report is not None and progress is True:
             sys.stderr.write("\n")
+        if self.degenerate_steps and self.on_degenerate == "warn":
+            _warn(_summary(self.degenerate_steps, self.scheme, self.dt, steps), _stacklevel)
         return np.stack(history) if return_steps else X
+
+
+def _warn(message, stacklevel):
+    """Emit a :class:`curvlib.MeshWarning` (looked up on the package, where it is defined once)."""
+    from . import MeshWarning
+
+    warnings.warn(message, MeshWarning, stacklevel=stacklevel + 1)
+
+
+def _summary(records, scheme, dt, steps=None):
+    r = np.array(records)
+    of = f" of {steps}" if steps is not None else ""
+    what = [f"{name} {int(r[:, i].max())}" for i, name in ((1, "flipped faces"), (2, "collapsed faces"),
+                                                          (3, "held vertices (non-finite or no area)"))
+            if r[:, i].any()]
+    return (f"mean curvature flow ({scheme}, dt={dt:g}): {_count(len(r), 'step')}{of} degenerated, first at step "
+            f"{int(r[0, 0])} (at most {', '.join(what)} per step); smaller dt or freeze_operator=True may avoid it")
+
+
+def _fixed_mask(fixed_vertices, F, n):
+    """The (n,) bool mask of the vertices `fixed_vertices` holds."""
+    if fixed_vertices is None:
+        return np.zeros(n, bool)
+    if isinstance(fixed_vertices, str):
+        if fixed_vertices != "boundary":
+            raise MeshError(f"fixed_vertices must be None, 'boundary' or vertex indices; got {fixed_vertices!r}")
+        from .boundary_vertices import boundary_vertices
+
+        return boundary_vertices(F, n)
+    try:
+        idx = np.asarray(fixed_vertices)
+    except ValueError:
+        raise MeshError("fixed_vertices must be a 1-D array of vertex indices or an (n,) bool mask") from None
+    if idx.dtype == bool:
+        if idx.shape != (n,):
+            raise MeshError(f"fixed_vertices as a mask must have shape ({n},); got {idx.shape}")
+        return idx.copy()
+    if idx.size == 0:
+        return np.zeros(n, bool)
+    if idx.ndim != 1 or not np.issubdtype(idx.dtype, np.integer):
+        raise MeshError(f"fixed_vertices must be a 1-D array of integer vertex indices; got shape {idx.shape} "
+                        f"and dtype {idx.dtype}")
+    out = (idx < 0) | (idx >= n) if np.issubdtype(idx.dtype, np.signedinteger) else idx >= n
+    if out.any():
+        raise MeshError(f"fixed_vertices holds {idx[out][0]}, not a vertex index (valid 0..{n - 1})")
+    mask = np.zeros(n, bool)
+    mask[idx.astype(np.int64)] = True
+    return mask
 
 
 def _has_boundary(F):
@@ -297,7 +468,8 @@ def _progress(progress, steps):
 
 
 def mean_curvature_flow(V, F, *, dt, steps, scheme="implicit", normalize=None, return_steps=False,
-                        progress=None, fixed=False):
+                        progress=None, freeze_operator=False, fixed_vertices=None, on_degenerate="raise",
+                        fixed=None):
     """Run mean curvature flow (gradient descent on area) on a triangle mesh.
 
     The velocity is ``M^-1 L X = -2 H n`` pointwise (curvlib convention:
@@ -306,7 +478,10 @@ def mean_curvature_flow(V, F, *, dt, steps, scheme="implicit", normalize=None, r
     sphere of radius ``R0`` shrinks as ``R(t) = sqrt(R0^2 - 4 t)``. See
     :class:`MeanCurvatureFlow` for the three schemes (``"explicit"``,
     ``"implicit"`` of Desbrun et al., ``"conformal"`` of Kazhdan et al.),
-    the normalisations, what ``fixed`` reuses and the degeneracy checks.
+    the normalisations, what ``freeze_operator`` reuses, the held vertices
+    and the degeneracy checks. For smoothing a noisy scan, hold its boundary
+    (``fixed_vertices="boundary"``) and let the flow go on past the odd
+    flipped face (``on_degenerate="warn"``).
 
     Parameters
     ----------
@@ -328,8 +503,17 @@ def mean_curvature_flow(V, F, *, dt, steps, scheme="implicit", normalize=None, r
     progress : None, bool or callable, optional
         ``True`` writes a progress line to stderr (about 100 updates);
         a callable is called as ``progress(k, steps, X)`` after step k.
-    fixed : bool, optional
+    freeze_operator : bool, optional
         Freeze L and M at the initial mesh (one factorisation).
+    fixed_vertices : None, "boundary", int array or (n,) bool array, optional
+        Vertices held in place (Dirichlet conditions of the solve); the
+        unreferenced vertices are always held.
+    on_degenerate : {"raise", "warn", "ignore"}, optional
+        ``"raise"`` (default) stops at the first degenerate step;
+        ``"warn"`` goes on and emits one :class:`curvlib.MeshWarning`;
+        ``"ignore"`` goes on silently.
+    fixed : bool, optional
+        Deprecated name of `freeze_operator` (emits a DeprecationWarning).
 
     Returns
     -------
@@ -340,9 +524,9 @@ def mean_curvature_flow(V, F, *, dt, steps, scheme="implicit", normalize=None, r
     ------
     MeshError
         For bad input, and when a step degenerates the mesh (non-finite
-        coordinates, collapsed or flipped faces, a failed solve): the message
-        names the step and the faces; the error's ``X`` is the last good
-        state.
+        coordinates, collapsed or flipped faces; with ``on_degenerate=
+        "raise"``) or a solve fails: the message names the step and the
+        faces; the error's ``X`` is the last good state.
 
     Examples
     --------
@@ -354,6 +538,18 @@ def mean_curvature_flow(V, F, *, dt, steps, scheme="implicit", normalize=None, r
     >>> A = [curvlib.face_areas(X, s.F).sum() for X in Xs]
     >>> bool(np.all(np.diff(A) < 0))                 # area decreases at every step
     True
+    >>> P = curvlib.shapes.spherical_cap(3)          # an open cap: hold its rim
+    >>> X = curvlib.mean_curvature_flow(P.V, P.F, dt=1e-3, steps=5, fixed_vertices="boundary")
+    >>> rim = curvlib.boundary_vertices(P.F, len(P.V))
+    >>> bool(np.array_equal(X[rim], P.V[rim]) and not np.allclose(X[~rim], P.V[~rim]))
+    True
     """
-    flow = MeanCurvatureFlow(V, F, scheme=scheme, dt=dt, normalize=normalize, fixed=fixed)
-    return flow.run(check_mesh(V, F)[0], steps, return_steps=return_steps, progress=progress)
+    if fixed is not None:
+        warnings.warn("mean_curvature_flow(fixed=...) is deprecated: it freezes the operator, so it is now "
+                      "called freeze_operator=...; to hold vertices in place use fixed_vertices=...",
+                      DeprecationWarning, stacklevel=2)
+        freeze_operator = fixed
+    flow = MeanCurvatureFlow(V, F, scheme=scheme, dt=dt, normalize=normalize, freeze_operator=freeze_operator,
+                             fixed_vertices=fixed_vertices, on_degenerate=on_degenerate)
+    X = flow.run(check_mesh(V, F)[0], steps, return_steps=return_steps, progress=progress, _stacklevel=3)
+    return X
