@@ -14,7 +14,10 @@ Contents, by topic:
   :func:`geodesic_circle_of_revolution`, :func:`curvature_from_circumference`,
   :func:`curvature_from_area`;
 - Gauss–Bonnet (5.11), (5.16): :func:`total_gaussian_curvature`,
-  :func:`total_geodesic_curvature`.
+  :func:`total_geodesic_curvature`;
+- intrinsic geometry from a metric alone (Theorema Egregium, §5.5):
+  :func:`gaussian_curvature_from_metric` (Brioschi), :func:`christoffel_symbols`,
+  :func:`laplace_beltrami`, :func:`metric_of`, :class:`MetricError`.
 
 All curvatures follow curvlib's convention: ``II(a, b) = a . dn(b)`` (no
 minus sign), outward normals on closed surfaces, sphere positive,
@@ -29,6 +32,9 @@ from .geodesic_circle import (
     geodesic_circle_series, jacobi_series,
 )
 from .gauss_bonnet import total_gaussian_curvature, total_geodesic_curvature, Integral
+from .metric import (
+    MetricError, christoffel_symbols, gaussian_curvature_from_metric, laplace_beltrami, metric_of,
+)
 
 __all__ = [
     "ParametricSurface", "graph", "surface_of_revolution", "catalogue",
@@ -36,4 +42,5 @@ __all__ = [
     "geodesic_circle", "geodesic_circle_series", "jacobi_series", "geodesic_circle_of_revolution",
     "curvature_from_circumference", "curvature_from_area",
     "total_gaussian_curvature", "total_geodesic_curvature", "Integral",
+    "gaussian_curvature_from_metric", "christoffel_symbols", "laplace_beltrami", "metric_of", "MetricError",
 ]
