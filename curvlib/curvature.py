@@ -157,6 +157,9 @@ def curvature(V, F, method="rusinkiewicz", **options):
             raise MeshError(f"method {method!r} does not take option(s) {', '.join(unknown)}; "
                             f"its options are {', '.join(allowed)}")
         raise MeshError(f"method {method!r} takes no options; got {', '.join(unknown)}")
+    from ._mesh_warning import warn_if_soup
+
+    warn_if_soup(V, F)   # a MeshWarning for a triangle soup; constant time unless len(V) > len(F)
     if method in ("cotan", "dihedral"):
         V, F = check_mesh(V, F)
     # the tensor estimators validate the mesh (and their options) themselves: checking it here too
