@@ -46,9 +46,11 @@ from .oriented_faces import oriented_faces
 from .principal_curvatures_from_hk import PrincipalCurvatures, principal_curvatures_from_hk
 
 # mesh input and output
-from .read_mesh import MESH_FORMATS, read_mesh
+from .read_mesh import MESH_FORMATS, ReadInfo, read_mesh
 from .write_mesh import write_mesh
 from .as_mesh import as_mesh
+from .merge_vertices import MergedVertices, merge_vertices
+from .clean_mesh import CleanMesh, clean_mesh
 
 # curvature tensor estimators (§5.7.1) and the one API
 from .face_second_fundamental_forms import FaceSecondFundamentalForms, face_second_fundamental_forms
@@ -79,6 +81,7 @@ __all__ = [
     "MASS_MATRIX_KINDS", "mass_matrix", "mean_curvature_normal", "dihedral_angles", "MEAN_CURVATURE_METHODS", "mean_curvature",
     "MisorientedEdges", "misoriented_edges", "orientation_consistent", "oriented_faces",
     "PrincipalCurvatures", "principal_curvatures_from_hk", "MESH_FORMATS", "read_mesh", "write_mesh", "as_mesh",
+    "ReadInfo", "MergedVertices", "merge_vertices", "CleanMesh", "clean_mesh",
     "FaceSecondFundamentalForms", "face_second_fundamental_forms", "taubin_curvature", "rusinkiewicz_curvature",
     "quadric_curvature", "normal_cycle_curvature", "corrected_curvature", "jet_curvature", "METHODS", "Curvature", "curvature",
     "FLOW_SCHEMES", "FLOW_NORMALIZATIONS", "MeanCurvatureFlow", "mean_curvature_flow",

@@ -268,6 +268,7 @@ _SHAPES = {
     "corrected_curvature": _PER_VERTEX, "jet_curvature": _PER_VERTEX, "edges": _OTHER, "boundary_loops": _OTHER,
     "misoriented_edges": _OTHER, "orientation_consistent": _OTHER, "oriented_faces": _OTHER,
     "boundary_edge_count": _OTHER, "boundary_vertices": _OTHER,
+    "merge_vertices": _OTHER, "clean_mesh": _OTHER,   # cleaning: fewer vertices and faces than the input
 }
 
 #: Functions of the connectivity alone.
@@ -393,6 +394,11 @@ def check_result(kind, result, V, F):
             continue
         if kind == "curvature_hk" and field in ("dmin", "dmax"):
             continue  # documented: "cotan" and "dihedral" give no directions
+        if kind == "curvature_hk" and len(x) == n:
+            unref = np.ones(n, bool)
+            unref[F.ravel()] = False
+            if not (bad & ~unref).any():
+                continue  # documented: NaN at unreferenced vertices, as the tensor methods
         if kind == "face_second_fundamental_forms" and field == "II":
             continue  # documented: NaN on degenerate faces (checked against the mask below)
         if kind in _NAN_WHERE_UNSUPPORTED and len(x) == n:

@@ -1,13 +1,18 @@
 """Read triangle meshes from OBJ, PLY, OFF and STL files (numpy only)."""
 
 import pathlib
+import re
+import struct
+import warnings
+from typing import NamedTuple
 
 import numpy as np
 
-from ._polygons import fan_triangulate
-from .check_mesh import MeshError, _some, check_mesh
+from ._warnings import MeshWarning
+from ._polygons import drop_repeated_corners, triangulate_polygons
+from .check_mesh import MeshError, _check_vertices, _some, check_mesh
 
-__all__ = ["read_mesh", "MESH_FORMATS"]
+__all__ = ["read_mesh", "MESH_FORMATS", "ReadInfo"]
 
 #: File extensions :func:`read_mesh` and :func:`write_mesh` know.
 MESH_FORMATS = ("obj", "ply", "off", "stl")
@@ -19,29 +24,66 @@ _PLY_TYPES = {
 }
 
 
-def read_mesh(path, *, point_data=False):
+class ReadInfo(NamedTuple):
+    """What :func:`read_mesh` did to the file's mesh (``return_info=True``)."""
+
+    #: Vertices and faces (polygons) stored in the file.
+    file_vertices: int
+    file_faces: int
+    #: Vertices welded into another one with exactly the same coordinates (0 with ``merge=False``).
+    merged_vertices: int
+    #: Faces dropped because they list a vertex twice (in the file, or after welding).
+    dropped_faces: int
+    #: (file_vertices,) int64: the index in V of every vertex of the file.
+    vertex_map: np.ndarray
+
+
+def read_mesh(path, *, point_data=False, merge=True, return_info=False):
     """Read a triangle mesh from an OBJ, PLY, OFF or STL file.
 
-    The format is chosen by the extension (case-insensitive). Polygons are
-    fan-triangulated (``[a, b, c, d] -> [a, b, c], [a, c, d]``), which keeps
-    their orientation. Only numpy is needed.
+    The format is chosen by the extension (case-insensitive). Only numpy is
+    needed: the text formats are parsed by whole blocks of lines (a million
+    faces in about a second), binary PLY and STL directly from the bytes.
 
     - OBJ: ``v`` and ``f`` lines (indices 1-based, negative = relative, the
-      ``v/vt/vn`` forms accepted); everything else (normals, texture
-      coordinates, groups, materials, lines) is ignored.
+      ``v/vt/vn`` forms accepted), ``#`` comments anywhere on a line, ``\\``
+      continuation lines, any byte encoding (only the ASCII numbers and
+      keywords are read); everything else (normals, texture coordinates,
+      groups, materials, smoothing groups, lines) is ignored.
     - PLY: ``ascii``, ``binary_little_endian`` and ``binary_big_endian``;
-      a ``vertex`` element with x, y, z (other vertex properties are returned
-      as point data), a ``face`` element whose first property is the index
-      list (``vertex_indices`` or ``vertex_index``); other elements are
-      skipped if they have no list properties.
+      a ``vertex`` element with x, y, z (other scalar vertex properties are
+      returned as point data), a ``face`` element with the index list
+      (``vertex_indices`` or ``vertex_index``, or else its first list
+      property); any other properties, before or after the index list
+      (colours, quality, flags, texture coordinate lists) and any other
+      elements are read past and ignored.
     - OFF: the header ``OFF`` (also ``COFF``/``NOFF`` variants: colours and
-      normals after the coordinates are ignored), counts, vertices, faces.
+      normals after the coordinates, colours after a face, are ignored),
+      counts, vertices, faces; ``#`` comments.
     - STL: ASCII and binary (recognised by its size, even if the header
-      starts with "solid"). STL stores every triangle with its own three
-      corners; corners with bitwise-identical coordinates are merged into one
-      vertex (``-0.0`` equals ``0.0``), in order of first appearance. Facets
-      whose corners coincide after merging (zero area, no third vertex) are
-      dropped.
+      starts with "solid"; a binary file may carry up to two bytes of
+      padding after its last facet). STL stores every triangle with its own
+      three corners: they are always welded (``merge`` does not apply).
+
+    Rules common to every format:
+
+    - Welding: with ``merge=True`` (default) vertices with exactly equal
+      coordinates (``-0.0`` equals ``0.0``) become one, in order of first
+      occurrence, as trimesh does on load; files written by tools that split
+      vertices at texture seams or per face then give a connected surface.
+      With point data, a welded vertex keeps the values of its first copy.
+      ``merge=False`` keeps every vertex of the file (except in STL).
+    - Faces that list a vertex twice (``f 1 1 2``, common after decimation,
+      or created by welding) are **dropped with a** :class:`MeshWarning`
+      naming how many and the first (a repeated corner next to itself in a
+      polygon is removed instead, so ``[a, b, b, c]`` becomes the triangle
+      ``[a, b, c]``). Arrays passed to curvlib functions are not cleaned:
+      :func:`check_mesh` rejects such a face with its index, and
+      :func:`clean_mesh` drops it.
+    - Polygons are triangulated keeping their orientation: convex ones as a
+      fan from the first corner (``[a, b, c, d] -> [a, b, c], [a, c, d]``),
+      non-convex ones so that every triangle's normal agrees with the
+      polygon's (see :func:`curvlib._polygons.triangulate_polygons`).
 
     Parameters
     ----------
@@ -50,6 +92,11 @@ def read_mesh(path, *, point_data=False):
     point_data : bool, optional
         Also return the per-vertex properties of a PLY file (an empty dict
         for the other formats).
+    merge : bool, optional
+        Weld exactly coincident vertices (default True).
+    return_info : bool, optional
+        Also return a :class:`ReadInfo` (how many vertices were welded and
+        faces dropped, and where each file vertex went).
 
     Returns
     -------
@@ -58,6 +105,8 @@ def read_mesh(path, *, point_data=False):
         Validated by :func:`check_mesh`.
     data : dict of str to (n,) float ndarray
         Only if `point_data` is true.
+    info : ReadInfo
+        Only if `return_info` is true (always last).
 
     Raises
     ------
@@ -69,18 +118,30 @@ def read_mesh(path, *, point_data=False):
     FileNotFoundError
         If there is no such file.
 
+    Warns
+    -----
+    MeshWarning
+        When faces that repeat a vertex are dropped.
+
     See Also
     --------
-    write_mesh, as_mesh
+    write_mesh, as_mesh, merge_vertices, clean_mesh
 
     Examples
     --------
     >>> import pathlib, tempfile, curvlib
     >>> path = pathlib.Path(tempfile.mkdtemp()) / "square.obj"
-    >>> _ = path.write_text("v 0 0 0\\nv 1 0 0\\nv 1 1 0\\nv 0 1 0\\nf 1 2 3 4\\n")
+    >>> _ = path.write_text("v 0 0 0\\nv 1 0 0\\nv 1 1 0\\nv 0 1 0\\nf 1 2 3 4  # a quad\\n")
     >>> V, F = curvlib.read_mesh(path)
     >>> F.tolist()
     [[0, 1, 2], [0, 2, 3]]
+
+    Two triangles stored with their own corners are welded on reading:
+
+    >>> _ = path.write_text("v 0 0 0\\nv 1 0 0\\nv 1 1 0\\nv 0 0 0\\nv 1 1 0\\nv 0 1 0\\nf 1 2 3\\nf 4 5 6\\n")
+    >>> V, F, info = curvlib.read_mesh(path, return_info=True)
+    >>> len(V), F.tolist(), info.merged_vertices
+    (4, [[0, 1, 2], [0, 2, 3]], 2)
     """
     path = pathlib.Path(path)
     ext = path.suffix.lower().lstrip(".")
@@ -91,170 +152,307 @@ def read_mesh(path, *, point_data=False):
         raise MeshError(f"{path}: the file is empty")
     data = {}
     if ext == "obj":
-        V, F = _read_obj(path, raw)
+        V, flat, counts, lines = _read_obj(path, raw)
     elif ext == "off":
-        V, F = _read_off(path, raw)
+        V, flat, counts, lines = _read_off(path, raw)
     elif ext == "stl":
-        V, F = _read_stl(path, raw)
+        V, flat, counts, lines = _read_stl(path, raw)
+        merge = True
     else:
-        V, F, data = _read_ply(path, raw)
-    if len(F) == 0:
+        V, flat, counts, lines, data = _read_ply(path, raw)
+    V, F, data, info = _finish(path, V, flat, counts, lines, data, merge, stl=ext == "stl")
+    out = (V, F, data) if point_data else (V, F)
+    return out + (info,) if return_info else out
+
+
+def _where(k, lines):
+    return f"face {k}" + (f", line {int(lines[k])}" if lines is not None else "")
+
+
+def _finish(path, V, flat, counts, lines, data, merge, stl=False):
+    """Shared by every format: check sizes and indices, weld, drop repeated corners, triangulate, validate."""
+    from .merge_vertices import _exact_groups, _renumber
+
+    nfile, mfile = len(V), len(counts)
+    if mfile == 0:
         raise MeshError(f"{path}: the file has no faces")
-    try:
-        V, F = check_mesh(V, F)
-    except MeshError as err:
-        raise MeshError(f"{path}: {err}") from None
-    return (V, F, data) if point_data else (V, F)
-
-
-def _text_lines(path, raw):
-    try:
-        return raw.decode("utf-8").splitlines()
-    except UnicodeDecodeError:
-        raise MeshError(f"{path}: not a text file (cannot decode it as UTF-8)") from None
-
-
-def _floats(path, rows, lineno, what, ncols=3):
-    """Parse rows of tokens (first `ncols` of each) as floats; name the first bad line."""
-    short = [k for k, r in enumerate(rows) if len(r) < ncols]
-    if short:
-        k = short[0]
-        raise MeshError(f"{path}, line {lineno[k]}: a {what} needs {ncols} coordinates; got {' '.join(rows[k]) or 'none'}")
-    try:
-        return np.array([r[:ncols] for r in rows], dtype=np.float64).reshape(-1, ncols)
-    except ValueError:
-        for k, r in enumerate(rows):
-            try:
-                [float(x) for x in r[:ncols]]
-            except ValueError:
-                raise MeshError(f"{path}, line {lineno[k]}: cannot read the {what} coordinates {' '.join(r[:ncols])!r}") from None
-        raise
-
-
-def _polygons(path, polys, lineno, n):
-    """Fan-triangulate integer polygons (lists of already 0-based ints), checking sizes."""
-    counts = np.array([len(p) for p in polys], dtype=np.int64)
+    loc = (lambda k: f"{path}, line {int(lines[k])}") if lines is not None else (lambda k: f"{path}, face {k}")
     small = np.flatnonzero(counts < 3)
     if small.size:
         k = int(small[0])
-        raise MeshError(f"{path}, line {lineno[k]}: a face needs at least 3 vertices; got {counts[k]}")
-    flat = np.fromiter((i for p in polys for i in p), dtype=np.int64, count=int(counts.sum()))
-    bad = (flat < 0) | (flat >= n)
-    if bad.any():
-        k = int(np.searchsorted(np.cumsum(counts), np.flatnonzero(bad)[0], side="right"))
-        raise MeshError(f"{path}, line {lineno[k]}: face refers to a vertex that does not exist (the file has {n} vertices)")
-    T, _ = fan_triangulate(flat, counts)
-    return T
+        raise MeshError(f"{loc(k)}: a face needs at least 3 vertices; got {int(counts[k])}")
+    if len(flat):
+        bad = (flat < 0) | (flat >= nfile)
+        if bad.any():
+            k = int(np.searchsorted(np.cumsum(counts), np.flatnonzero(bad)[0], side="right"))
+            raise MeshError(f"{loc(k)}: face refers to a vertex that does not exist (the file has {nfile} vertices)")
+    try:
+        V = _check_vertices(V)
+    except MeshError as err:
+        raise MeshError(f"{path}: {err}") from None
+    vmap = np.arange(nfile)
+    merged, file_flat = 0, flat
+    if merge and nfile:
+        vmap, keep = _renumber(_exact_groups(V)[0])
+        merged = nfile - len(keep)
+        if merged:
+            V = V[keep]
+            data = {k: v[keep] for k, v in data.items()}
+            flat = vmap[flat]
+    flat2, counts2, kept, shortened = drop_repeated_corners(flat, counts)
+    dropped = mfile - len(kept)
+    if dropped or shortened.any():
+        lost = np.ones(mfile, bool)
+        lost[kept] = False
+        parts = []
+        if dropped:
+            k = int(np.flatnonzero(lost)[0])
+            msg = f"dropped {dropped} face{'s' if dropped > 1 else ''} that list a vertex twice (the first: {_where(k, lines)})"
+            if stl:
+                msg = (f"dropped {dropped} facet{'s' if dropped > 1 else ''} with two corners at the same point "
+                       f"(the first: facet {k})")
+            elif merged:
+                before = mfile - len(drop_repeated_corners(file_flat, counts)[2])
+                if before < dropped:
+                    msg += (f"; {dropped - before} of them only after welding exactly coincident vertices "
+                            "(merge=False keeps those apart)")
+            parts.append(msg)
+        if shortened.any():
+            k = int(kept[np.flatnonzero(shortened)[0]])
+            parts.append(f"removed a repeated corner from {int(shortened.sum())} polygon(s) (the first: {_where(k, lines)})")
+        warnings.warn(f"{path}: " + "; ".join(parts), MeshWarning, stacklevel=3)
+    if len(counts2) == 0:
+        raise MeshError(f"{path}: the file has no faces left after dropping the {dropped} that list a vertex twice")
+    T, _ = triangulate_polygons(V, flat2, counts2)
+    try:
+        V, F = check_mesh(V, T)
+    except MeshError as err:
+        raise MeshError(f"{path}: {err}") from None
+    return V, F, data, ReadInfo(nfile, mfile, merged, dropped, vmap)
+
+
+# ---------------------------------------------------------------------------------------------
+# text parsing by blocks
+
+_SPACE = np.zeros(256, bool)
+_SPACE[[9, 10, 11, 12, 13, 32]] = True
+
+
+def _tokens_per_line(block, nlines):
+    """Whitespace-separated tokens on each of the `nlines` lines of a b"\\n"-joined block (vectorised on bytes)."""
+    if nlines == 0:
+        return np.zeros(0, np.int64)
+    buf = np.frombuffer(block, np.uint8)
+    sp = _SPACE[buf]
+    start = ~sp
+    start[1:] &= sp[:-1]
+    line = np.cumsum(buf == 10)
+    return np.bincount(line[start], minlength=nlines)[:nlines]
+
+
+def _numbers(block):
+    """All numbers of a whitespace-separated byte block as float64, or None if a token is not a number."""
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            return np.fromstring(block, dtype=np.float64, sep=" ")
+    except (ValueError, DeprecationWarning):
+        return None
+
+
+def _bad_line(path, rows, lineno, what, ncols):
+    """The message for the first row (list of byte tokens) that is not `ncols` numbers."""
+    for k, r in enumerate(rows):
+        if len(r) < ncols:
+            got = b" ".join(r).decode("ascii", "replace") or "none"
+            return MeshError(f"{path}, line {lineno[k]}: a {what} needs {ncols} coordinates; got {got}")
+        try:
+            [float(x) for x in r[:ncols]]
+        except ValueError:
+            got = b" ".join(r[:ncols]).decode("ascii", "replace")
+            return MeshError(f"{path}, line {lineno[k]}: cannot read the {what} coordinates {got!r}")
+    return None
+
+
+def _coordinates(path, lines, lineno, what, skip=0, ncols=3):
+    """(len(lines), ncols) float64 from byte lines, each `skip` keyword tokens then at least `ncols` numbers."""
+    n = len(lines)
+    if n == 0:
+        return np.zeros((0, ncols))
+    block = b"\n".join(lines)
+    ntok = _tokens_per_line(block, n) - skip
+    if skip:  # the keyword ("v", "vertex") starting every line
+        block = re.sub(rb"(?m)^[ \t]*\S+", b"", block)
+    vals = _numbers(block) if ntok.min() >= ncols else None
+    if vals is not None and len(vals) == ntok.sum():
+        if (ntok == ncols).all():
+            return vals.reshape(n, ncols)
+        start = np.cumsum(ntok) - ntok
+        return vals[start[:, None] + np.arange(ncols)]
+    # slow path, only to name the first bad line
+    rows = [ln.split()[skip:] for ln in lines]
+    err = _bad_line(path, rows, lineno, what, ncols)
+    if err is None:  # every line's first ncols tokens are numbers: the extra tokens were not
+        return np.array([[float(x) for x in r[:ncols]] for r in rows]).reshape(n, ncols)
+    raise err
+
+
+def _lines(raw):
+    """Byte lines with comments cut and continuation lines joined."""
+    if b"\\" in raw:
+        raw = re.sub(rb"\\[ \t]*\r?\n", b" ", raw)
+    lines = raw.splitlines()
+    if b"#" in raw:
+        lines = [ln.split(b"#", 1)[0] if b"#" in ln else ln for ln in lines]
+    return lines
 
 
 def _read_obj(path, raw):
-    lines = _text_lines(path, raw)
-    toks = [ln.split() for ln in lines]
-    vrows, vline, frows, fline = [], [], [], []
-    for k, t in enumerate(toks):  # one pass over the lines of the file (tokenising text)
-        if t and t[0] == "v":
-            vrows.append(t[1:])
-            vline.append(k + 1)
-        elif t and t[0] == "f":
-            frows.append(t[1:])
-            fline.append(k + 1)
-    V = _floats(path, vrows, vline, "vertex") if vrows else np.zeros((0, 3))
-    n = len(V)
-    # negative indices are relative to the vertices defined so far
-    vline_arr = np.array(vline, dtype=np.int64)
-    polys = []
-    for k, r in enumerate(frows):
-        try:
-            idx = [int(x.split("/")[0]) for x in r]
-        except ValueError:
-            raise MeshError(f"{path}, line {fline[k]}: cannot read the face indices {' '.join(r)!r}") from None
-        if any(i == 0 for i in idx):
-            raise MeshError(f"{path}, line {fline[k]}: OBJ indices start at 1; got 0")
-        if any(i < 0 for i in idx):
-            seen = int(np.searchsorted(vline_arr, fline[k]))
-            idx = [i + seen if i < 0 else i - 1 for i in idx]
-        else:
-            idx = [i - 1 for i in idx]
-        polys.append(idx)
-    if not polys:
-        return V, np.zeros((0, 3), dtype=np.int64)
-    return V, _polygons(path, polys, fline, n)
+    lines = _lines(raw)
+    if re.search(rb"(?m)^[ \t]+[vf][ \t]", raw):
+        lines = [ln.lstrip() for ln in lines]
+    vi = [k for k, ln in enumerate(lines) if ln[:2] in (b"v ", b"v\t")]
+    fi = [k for k, ln in enumerate(lines) if ln[:2] in (b"f ", b"f\t")]
+    vline = np.array(vi, np.int64) + 1
+    fline = np.array(fi, np.int64) + 1
+    V = _coordinates(path, [lines[k] for k in vi], vline, "vertex", skip=1)
+    if not fi:
+        return V, np.zeros(0, np.int64), np.zeros(0, np.int64), fline
+    flines = [lines[k] for k in fi]
+    block = b"\n".join(flines)
+    ntok = _tokens_per_line(block, len(flines)) - 1
+    body = re.sub(rb"(?m)^[ \t]*f", b"", block)
+    if b"/" in body:
+        body = re.sub(rb"/\S*", b"", body)
+    vals = _numbers(body)
+    if vals is None or len(vals) != ntok.sum() or (len(vals) and not (vals == np.round(vals)).all()):
+        for k, ln in enumerate(flines):  # slow path: name the first bad line
+            try:
+                [int(x.split(b"/")[0]) for x in ln.split()[1:]]
+            except ValueError:
+                got = b" ".join(ln.split()[1:]).decode("ascii", "replace")
+                raise MeshError(f"{path}, line {fline[k]}: cannot read the face indices {got!r}") from None
+        raise MeshError(f"{path}: cannot read the face indices")
+    if len(vals) and np.abs(vals).max() > 2**62:
+        k = int(np.searchsorted(np.cumsum(ntok), np.flatnonzero(np.abs(vals) > 2**62)[0], side="right"))
+        raise MeshError(f"{path}, line {fline[k]}: face refers to a vertex that does not exist (the file has {len(V)} vertices)")
+    flat = vals.astype(np.int64)
+    zero = flat == 0
+    if zero.any():
+        k = int(np.searchsorted(np.cumsum(ntok), np.flatnonzero(zero)[0], side="right"))
+        raise MeshError(f"{path}, line {fline[k]}: OBJ indices start at 1; got 0")
+    neg = flat < 0
+    if neg.any():  # negative indices are relative to the vertices defined so far
+        seen = np.searchsorted(vline, fline)
+        flat = np.where(neg, flat + np.repeat(seen, ntok), flat - 1)
+    else:
+        flat = flat - 1
+    return V, flat, ntok, fline
 
 
 def _read_off(path, raw):
-    lines = _text_lines(path, raw)
-    body = [(k + 1, ln.split("#")[0].split()) for k, ln in enumerate(lines)]
-    body = [(k, t) for k, t in body if t]
-    if not body or not body[0][1][0].upper().endswith("OFF"):
-        raise MeshError(f"{path}, line {body[0][0] if body else 1}: an OFF file must start with 'OFF'")
-    k0, head = body[0]
-    rest = body[1:]
+    lines = _lines(raw)
+    k0 = next((k for k, ln in enumerate(lines) if ln.strip()), None)
+    if k0 is None or not lines[k0].split()[0].upper().endswith(b"OFF"):
+        raise MeshError(f"{path}, line {k0 + 1 if k0 is not None else 1}: an OFF file must start with 'OFF'")
+    head = lines[k0].split()
     counts = head[1:]
+    pos = k0 + 1
     if not counts:
-        if not rest:
+        k0 = next((k for k in range(pos, len(lines)) if lines[k].strip()), None)
+        if k0 is None:
             raise MeshError(f"{path}: truncated after the 'OFF' header (no vertex and face counts)")
-        (k0, counts), rest = rest[0], rest[1:]
+        counts = lines[k0].split()
+        pos = k0 + 1
     try:
         nv, nf = int(counts[0]), int(counts[1])
+        if nv < 0 or nf < 0:
+            raise ValueError
     except (ValueError, IndexError):
-        raise MeshError(f"{path}, line {k0}: expected the counts 'vertices faces edges'; got {' '.join(counts)!r}") from None
+        got = b" ".join(counts).decode("ascii", "replace")
+        raise MeshError(f"{path}, line {k0 + 1}: expected the counts 'vertices faces edges'; got {got!r}") from None
+    rest = [k for k in range(pos, len(lines)) if lines[k].strip()] if nv + nf <= len(lines) else []
     if len(rest) < nv + nf:
         raise MeshError(f"{path}: truncated: the header announces {nv} vertices and {nf} faces, "
                         f"but only {len(rest)} data lines follow")
-    vpart, fpart = rest[:nv], rest[nv:nv + nf]
-    V = _floats(path, [t for _, t in vpart], [k for k, _ in vpart], "vertex")
-    polys, flines = [], []
-    for k, t in fpart:
+    vk = np.array(rest[:nv], np.int64)
+    fk = np.array(rest[nv:nv + nf], np.int64)
+    V = _coordinates(path, [lines[k] for k in vk], vk + 1, "vertex")
+    if nf == 0:
+        return V, np.zeros(0, np.int64), np.zeros(0, np.int64), fk + 1
+    flines = [lines[k] for k in fk]
+    block = b"\n".join(flines)
+    ntok = _tokens_per_line(block, nf)
+    vals = _numbers(block)
+    if vals is not None and len(vals) == ntok.sum():
+        start = np.cumsum(ntok) - ntok
+        c = vals[start]
+        okc = (c == np.round(c)) & (c >= 0) & (c <= ntok - 1)
+        if okc.all():
+            c = c.astype(np.int64)
+            rows = np.repeat(start + 1, c) + (np.arange(c.sum()) - np.repeat(np.cumsum(c) - c, c))
+            idx = vals[rows]
+            if (idx == np.round(idx)).all() and (np.abs(idx) < 2**62).all():
+                return V, idx.astype(np.int64), c, fk + 1
+    for k, ln in zip(fk, flines):  # slow path: name the first bad line
+        t = ln.split()
         try:
             c = int(t[0])
             idx = [int(x) for x in t[1:1 + c]]
         except ValueError:
-            raise MeshError(f"{path}, line {k}: cannot read the face {' '.join(t)!r}") from None
+            raise MeshError(f"{path}, line {k + 1}: cannot read the face {ln.strip().decode('ascii', 'replace')!r}") from None
         if len(idx) != c:
-            raise MeshError(f"{path}, line {k}: the face announces {c} vertices but lists {len(idx)}")
-        polys.append(idx)
-        flines.append(k)
-    if not polys:
-        return V, np.zeros((0, 3), dtype=np.int64)
-    return V, _polygons(path, polys, flines, nv)
+            raise MeshError(f"{path}, line {k + 1}: the face announces {c} vertices but lists {len(idx)}")
+        if any(abs(i) >= 2**62 for i in idx):
+            raise MeshError(f"{path}, line {k + 1}: face refers to a vertex that does not exist (the file has {nv} vertices)")
+    raise MeshError(f"{path}: cannot read the faces")  # pragma: no cover - the loop names the line
 
 
-def _merge_corners(P):
-    """Merge bitwise-identical corners (-0.0 == 0.0), vertices in order of first appearance."""
-    P = P.reshape(-1, 3) + 0.0
-    _, first, inv = np.unique(P, axis=0, return_index=True, return_inverse=True)
-    order = np.argsort(first)
-    rank = np.empty_like(order)
-    rank[order] = np.arange(len(order))
-    F = rank[inv.ravel()].reshape(-1, 3)
-    F = F[(F[:, 0] != F[:, 1]) & (F[:, 1] != F[:, 2]) & (F[:, 2] != F[:, 0])]
-    return P[first[order]], F.astype(np.int64)
+_STL_REC = np.dtype([("n", "<f4", 3), ("p", "<f4", (3, 3)), ("a", "<u2")])
 
 
 def _read_stl(path, raw):
+    text = raw.lstrip()[:5].lower() == b"solid"
+    if text:
+        try:
+            raw.decode("ascii")
+        except UnicodeDecodeError:
+            text = False
     if len(raw) >= 84:
         m = int(np.frombuffer(raw, dtype="<u4", count=1, offset=80)[0])
-        if len(raw) == 84 + 50 * m:
-            rec = np.frombuffer(raw, dtype=np.dtype([("n", "<f4", 3), ("p", "<f4", (3, 3)), ("a", "<u2")]), count=m, offset=84)
+        size = 84 + 50 * m
+        if m == 0 and not text and len(raw) > 84 and (len(raw) - 84) % 50 <= 2:
+            m = (len(raw) - 84) // 50   # some writers leave the facet count at 0: the size tells it
+            size = 84 + 50 * m
+        if size <= len(raw) <= size + 2:   # up to two bytes of padding after the last facet
+            rec = np.frombuffer(raw, dtype=_STL_REC, count=m, offset=84)
             P = rec["p"].astype(np.float64)
             if not np.isfinite(P).all():
                 raise MeshError(f"{path}: binary STL with non-finite coordinates in facets {_some(np.flatnonzero(~np.isfinite(P).all(axis=(1, 2))))}")
-            return _merge_corners(P)
-    if not raw.lstrip()[:5].lower() == b"solid":
+            if m == 0:
+                raise MeshError(f"{path}: binary STL with 0 facets: the file has no faces")
+            return P.reshape(-1, 3), np.arange(3 * m), np.full(m, 3), None
+    if not text:
         if len(raw) >= 84:
             m = int(np.frombuffer(raw, dtype="<u4", count=1, offset=80)[0])
-            raise MeshError(f"{path}: binary STL of the wrong size: the header announces {m} facets "
+            solid = " (its header starts with 'solid', but it is not ASCII text)" if raw.lstrip()[:5].lower() == b"solid" else ""
+            raise MeshError(f"{path}: binary STL of the wrong size{solid}: the header announces {m} facets "
                             f"({84 + 50 * m} bytes) but the file has {len(raw)} bytes (truncated?)")
         raise MeshError(f"{path}: neither an ASCII STL (starts with 'solid') nor a binary STL (at least 84 bytes)")
-    lines = _text_lines(path, raw)
-    toks = [(k + 1, ln.split()) for k, ln in enumerate(lines)]
-    vert = [(k, t[1:]) for k, t in toks if t and t[0].lower() == "vertex"]
-    nfacet = sum(1 for _, t in toks if t and t[0].lower() == "facet")
-    if len(vert) != 3 * nfacet or len(vert) % 3:
-        raise MeshError(f"{path}: ASCII STL with {nfacet} facets but {len(vert)} vertex lines (expected 3 per facet; truncated?)")
-    P = _floats(path, [t for _, t in vert], [k for k, _ in vert], "vertex")
-    return _merge_corners(P)
+    lines = raw.splitlines()
+    low = [ln.lstrip().lower() for ln in lines]
+    vk = [k for k, ln in enumerate(low) if ln[:6] == b"vertex"]
+    nfacet = sum(1 for ln in low if ln[:5] == b"facet")
+    if len(vk) != 3 * nfacet or len(vk) % 3:
+        raise MeshError(f"{path}: ASCII STL with {nfacet} facets but {len(vk)} vertex lines (expected 3 per facet; truncated?)")
+    if nfacet == 0:
+        raise MeshError(f"{path}: ASCII STL with 0 facets: the file has no faces")
+    P = _coordinates(path, [low[k] for k in vk], np.array(vk) + 1, "vertex", skip=1)
+    return P, np.arange(len(P)), np.full(nfacet, 3), None
 
+
+# ---------------------------------------------------------------------------------------------
+# PLY
 
 def _read_ply(path, raw):
     end = raw.find(b"end_header")
@@ -286,110 +484,190 @@ def _read_ply(path, raw):
     names = [e[0] for e in elements]
     if "vertex" not in names or "face" not in names:
         raise MeshError(f"{path}: a PLY mesh needs 'vertex' and 'face' elements; the header has {names}")
+    for name, _, props in elements:
+        if name == "face" and not any(p[2] is not None for p in props):
+            raise MeshError(f"{path}: the PLY face element has no vertex index list (a 'property list' line)")
+        if name == "vertex":
+            missing = [c for c in "xyz" if c not in [p[0] for p in props if p[2] is None]]
+            if missing:
+                raise MeshError(f"{path}: the PLY vertex element has no {', '.join(missing)} "
+                                f"propert{'y' if len(missing) == 1 else 'ies'}")
     if fmt == "ascii":
-        return _read_ply_ascii(path, body, elements, len(header) + 1)
-    return _read_ply_binary(path, body, elements, "<" if fmt == "binary_little_endian" else ">")
+        cols, lines = _read_ply_ascii(path, body, elements, len(header) + 1)
+    else:
+        cols, lines = _read_ply_binary(path, body, elements, "<" if fmt == "binary_little_endian" else ">"), None
+    vprops = next(e[2] for e in elements if e[0] == "vertex")
+    vcols = cols["vertex"]
+    V = np.stack([np.asarray(vcols[c], dtype=np.float64) for c in "xyz"], axis=1)
+    data = {p[0]: np.asarray(vcols[p[0]], dtype=np.float64) for p in vprops if p[2] is None and p[0] not in "xyz"}
+    flat, counts = cols["face"]
+    return V, flat, counts, lines, data
 
 
-def _vertex_arrays(path, props, columns):
-    pnames = [p[0] for p in props]
-    missing = [c for c in "xyz" if c not in pnames]
-    if missing:
-        raise MeshError(f"{path}: the PLY vertex element has no {', '.join(missing)} propert{'y' if len(missing) == 1 else 'ies'}")
-    V = np.stack([np.asarray(columns[c], dtype=np.float64) for c in "xyz"], axis=1)
-    data = {p: np.asarray(columns[p], dtype=np.float64) for p in pnames if p not in "xyz"}
-    return V, data
+def _index_list(props):
+    """Position of the face index list among the face properties."""
+    lists = [k for k, p in enumerate(props) if p[2] is not None]
+    named = [k for k in lists if props[k][0] in ("vertex_indices", "vertex_index")]
+    return (named or lists)[0]
 
 
 def _read_ply_ascii(path, body, elements, first_line):
-    lines = body.decode("utf-8", errors="replace").splitlines()
-    pos, V, F, data = 0, None, None, {}
+    """{'vertex': {name: column}, 'face': (flat, counts)} from the ASCII body, element by element."""
+    lines = body.splitlines()
+    pos, out, face_lines = 0, {}, None
     for name, count, props in elements:
         chunk = lines[pos:pos + count]
         if len(chunk) < count:
             raise MeshError(f"{path}: truncated: the header announces {count} {name} lines, only {len(chunk)} follow")
-        rows = [ln.split() for ln in chunk]
-        lineno = list(range(first_line + pos + 1, first_line + pos + 1 + count))
-        if name == "vertex":
-            if any(p[2] is not None for p in props):
-                raise MeshError(f"{path}: list properties in the PLY vertex element are not supported")
-            M = _floats(path, rows, lineno, "vertex", ncols=len(props))
-            V, data = _vertex_arrays(path, props, {p[0]: M[:, j] for j, p in enumerate(props)})
-        elif name == "face":
-            if props[0][2] is None:
-                raise MeshError(f"{path}: the first property of the PLY face element must be the vertex index list")
-            polys = []
-            for k, r in enumerate(rows):
-                try:
-                    c = int(r[0])
-                    idx = [int(x) for x in r[1:1 + c]]
-                except (ValueError, IndexError):
-                    raise MeshError(f"{path}, line {lineno[k]}: cannot read the face {' '.join(r)!r}") from None
-                if len(idx) != c:
-                    raise MeshError(f"{path}, line {lineno[k]}: the face announces {c} vertices but lists {len(idx)}")
-                polys.append(idx)
-            F = (polys, lineno)
+        lineno = np.arange(first_line + pos + 1, first_line + pos + 1 + count)
         pos += count
-    n = len(V)
-    polys, lineno = F
-    return V, (_polygons(path, polys, lineno, n) if polys else np.zeros((0, 3), dtype=np.int64)), data
+        if name not in ("vertex", "face"):
+            continue
+        block = b"\n".join(chunk)
+        ntok = _tokens_per_line(block, count)
+        vals = _numbers(block) if count else np.zeros(0)
+        if vals is None or len(vals) != ntok.sum():
+            for k, ln in enumerate(chunk):  # slow path: name the first bad line
+                try:
+                    [float(x) for x in ln.split()]
+                except ValueError:
+                    raise MeshError(f"{path}, line {lineno[k]}: cannot read the {name} "
+                                    f"{ln.strip().decode('ascii', 'replace')!r}") from None
+            raise MeshError(f"{path}: cannot read the {name} element")  # pragma: no cover
+        start = np.cumsum(ntok) - ntok
+        at = np.zeros(count, np.int64)   # the next token of every record
+        cols, target = {}, _index_list(props) if name == "face" else None
+        for j, (pname, ctype, itype) in enumerate(props):
+            short = np.flatnonzero(at >= ntok)
+            if short.size:
+                k = int(short[0])
+                raise MeshError(f"{path}, line {lineno[k]}: the {name} has too few values "
+                                f"({ntok[k]}) for its properties in the header")
+            v = vals[start + at]
+            if itype is None:
+                cols[pname] = v
+                at += 1
+                continue
+            bad = (v != np.round(v)) | (v < 0) | (at + 1 + v > ntok)
+            if bad.any():
+                k = int(np.flatnonzero(bad)[0])
+                raise MeshError(f"{path}, line {lineno[k]}: the {name} announces {v[k]:g} vertices but lists "
+                                f"{int(ntok[k] - at[k] - 1)}" if name == "face" and j == target else
+                                f"{path}, line {lineno[k]}: bad list length {v[k]:g} in property {pname!r}")
+            c = v.astype(np.int64)
+            if j == target:
+                rows = np.repeat(start + at + 1, c) + (np.arange(c.sum()) - np.repeat(np.cumsum(c) - c, c))
+                idx = vals[rows]
+                if not ((idx == np.round(idx)) & (np.abs(idx) < 2**62)).all():
+                    k = int(np.searchsorted(np.cumsum(c), np.flatnonzero(idx != np.round(idx))[0], side="right"))
+                    raise MeshError(f"{path}, line {lineno[k]}: cannot read the face indices")
+                cols[pname] = (idx.astype(np.int64), c)
+            at += 1 + c
+        if name == "face":
+            out["face"] = cols[props[target][0]]
+            face_lines = lineno
+        else:
+            out["vertex"] = cols
+    return out, face_lines
 
 
 def _read_ply_binary(path, body, elements, bo):
-    off, V, F, data = 0, None, None, {}
+    """{'vertex': {name: column}, 'face': (flat, counts)} from a binary body, element by element."""
+    off, out = 0, {}
     for name, count, props in elements:
-        lists = [p for p in props if p[2] is not None]
-        if not lists:
-            dt = np.dtype([(p[0], bo + p[1]) for p in props])
+        target = _index_list(props) if name == "face" else None
+        if not any(p[2] is not None for p in props):   # fixed-size records: one structured view
+            dt = np.dtype([(f"p{j}", bo + p[1]) for j, p in enumerate(props)])
             if len(body) < off + dt.itemsize * count:
                 raise MeshError(f"{path}: truncated in the {name} element: {count} records of {dt.itemsize} bytes "
                                 f"need {dt.itemsize * count} bytes, {max(len(body) - off, 0)} remain")
             rec = np.frombuffer(body, dtype=dt, count=count, offset=off)
             off += dt.itemsize * count
             if name == "vertex":
-                V, data = _vertex_arrays(path, props, {p[0]: rec[p[0]] for p in props})
+                out["vertex"] = {p[0]: rec[f"p{j}"] for j, p in enumerate(props)}
             continue
-        if name != "face" or props[0][2] is None or len(props) != 1:
-            raise MeshError(f"{path}: the PLY element {name!r} has list properties curvlib cannot read "
-                            "(only a face element with just the index list)")
-        _, ct, it = props[0]
-        cdt, idt = np.dtype(bo + ct), np.dtype(bo + it)
-        if count == 0:
-            F = np.zeros((0, 3), dtype=np.int64)
+        cols, off = _ply_list_records(path, body, off, name, count, props, bo)
+        if name == "vertex":
+            out["vertex"] = {p[0]: cols[j] for j, p in enumerate(props) if p[2] is None}
+        elif name == "face":
+            out["face"] = cols[target]
+    return out
+
+
+_CODES = {"i1": "b", "u1": "B", "i2": "h", "u2": "H", "i4": "i", "u4": "I", "f4": "f", "f8": "d"}
+
+
+def _ply_list_records(path, body, off, name, count, props, bo):
+    """Read `count` records with list properties: ({j: column or (flat, counts)}, new offset).
+
+    If every record has the layout of the first (the same list lengths: all
+    triangles, say), one structured view reads them all. Otherwise records
+    are variable-length and are walked one by one to find where each
+    property is (a loop over records: with polygons of mixed sizes nothing
+    locates record k without reading every count before it); the values are
+    then gathered at once.
+    """
+    sizes = [(np.dtype(bo + p[1]), np.dtype(bo + p[2]) if p[2] else None) for p in props]
+    if count == 0:
+        return {j: (np.zeros(0, np.int64), np.zeros(0, np.int64)) if idt is not None else np.zeros(0)
+                for j, (_, idt) in enumerate(sizes)}, off
+    n = len(body)
+
+    def truncated(f):
+        what = "face" if name == "face" else "record"
+        return MeshError(f"{path}: truncated in the {name} element at {what} {f} of {count}")
+
+    # the first record's list lengths
+    fields, o = [], off
+    for j, (cdt, idt) in enumerate(sizes):
+        if n < o + cdt.itemsize:
+            raise truncated(0)
+        if idt is None:
+            fields.append((f"p{j}", cdt))
+            o += cdt.itemsize
             continue
-        if len(body) < off + cdt.itemsize:
-            raise MeshError(f"{path}: truncated: the face element is missing")
-        k = int(np.frombuffer(body, dtype=cdt, count=1, offset=off)[0])
-        dt = np.dtype([("c", cdt), ("i", idt, (k,))])
-        fits = len(body) >= off + dt.itemsize * count
-        rec = np.frombuffer(body, dtype=dt, count=count, offset=off) if fits else None
-        if rec is not None and (rec["c"] == k).all():  # the usual case: all polygons of one size
-            flat, counts = rec["i"].ravel(), np.full(count, k)
-            off += dt.itemsize * count
-        else:  # mixed polygon sizes: records are variable-length, walk them (sequential by nature)
-            flat, counts = [], np.zeros(count, dtype=np.int64)
-            for f in range(count):
-                if len(body) < off + cdt.itemsize:
-                    raise MeshError(f"{path}: truncated in the face element at face {f} of {count}")
-                c = int(np.frombuffer(body, dtype=cdt, count=1, offset=off)[0])
-                off += cdt.itemsize
-                if len(body) < off + c * idt.itemsize:
-                    raise MeshError(f"{path}: truncated in the face element at face {f} of {count}")
-                flat.append(np.frombuffer(body, dtype=idt, count=c, offset=off))
-                off += c * idt.itemsize
-                counts[f] = c
-            flat = np.concatenate(flat)
-        counts = np.asarray(counts, dtype=np.int64)
-        small = np.flatnonzero(counts < 3)
-        if small.size:
-            raise MeshError(f"{path}: faces {_some(small)} have fewer than 3 vertices")
-        F = (flat.astype(np.int64), counts)
-    if V is None:
-        raise MeshError(f"{path}: no vertex element")
-    flat, counts = F if isinstance(F, tuple) else (np.zeros(0, np.int64), np.zeros(0, np.int64))
-    bad = (flat < 0) | (flat >= len(V))
-    if bad.any():
-        f = int(np.searchsorted(np.cumsum(counts), np.flatnonzero(bad)[0], side="right"))
-        raise MeshError(f"{path}: face {f} refers to a vertex that does not exist (the file has {len(V)} vertices)")
-    T, _ = fan_triangulate(flat, counts) if len(counts) else (np.zeros((0, 3), np.int64), None)
-    return V, T, data
+        c = int(np.frombuffer(body, dtype=cdt, count=1, offset=o)[0])
+        if c < 0 or o + cdt.itemsize + c * idt.itemsize > n:
+            raise truncated(0)
+        fields += [(f"c{j}", cdt), (f"p{j}", idt, (c,))]
+        o += cdt.itemsize + c * idt.itemsize
+    item = o - off
+    if item * count <= n - off:
+        rec = np.frombuffer(body, dtype=np.dtype(fields), count=count, offset=off)
+        if all((rec[f"c{j}"] == rec[f"c{j}"][0]).all() for j, (_, idt) in enumerate(sizes) if idt is not None):
+            cols = {}
+            for j, (_, idt) in enumerate(sizes):
+                if idt is None:
+                    cols[j] = rec[f"p{j}"]
+                else:
+                    k = int(rec[f"c{j}"][0])
+                    cols[j] = (rec[f"p{j}"].reshape(count, -1)[:, :k].ravel().astype(np.int64), np.full(count, k, np.int64))
+            return cols, off + item * count
+    # variable-length records: walk them, noting where every property starts
+    unpack = [struct.Struct(bo + _CODES[cdt.str[1:]]).unpack_from for cdt, _ in sizes]
+    csz = [cdt.itemsize for cdt, _ in sizes]
+    isz = [idt.itemsize if idt is not None else 0 for _, idt in sizes]
+    islist = [idt is not None for _, idt in sizes]
+    at = [np.empty(count, np.int64) for _ in sizes]
+    lens = [np.empty(count, np.int64) if islist[j] else None for j in range(len(sizes))]
+    for f in range(count):
+        for j in range(len(sizes)):
+            if off + csz[j] > n:
+                raise truncated(f)
+            if islist[j]:
+                c = unpack[j](body, off)[0]
+                at[j][f], lens[j][f] = off + csz[j], c
+                off += csz[j] + c * isz[j]
+                if c < 0 or off > n:
+                    raise truncated(f)
+            else:
+                at[j][f] = off
+                off += csz[j]
+    buf = np.frombuffer(body, np.uint8)
+    cols = {}
+    for j, (cdt, idt) in enumerate(sizes):
+        dt, ln = (cdt, None) if idt is None else (idt, lens[j])
+        pos = at[j] if ln is None else np.repeat(at[j], ln) + (np.arange(int(ln.sum())) - np.repeat(np.cumsum(ln) - ln, ln)) * dt.itemsize
+        vals = np.frombuffer(buf[pos[:, None] + np.arange(dt.itemsize)].tobytes(), dtype=dt)
+        cols[j] = vals if ln is None else (vals.astype(np.int64), ln)
+    return cols, off

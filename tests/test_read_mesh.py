@@ -42,7 +42,8 @@ def test_stl_negative_zero_merges_and_collapsed_facets_dropped(tmp_path):
     rec["p"] = tri
     path = tmp_path / "t.stl"
     path.write_bytes(b"solid but actually binary".ljust(80) + np.uint32(3).tobytes() + rec.tobytes())
-    V, F = curvlib.read_mesh(path)
+    with pytest.warns(curvlib.MeshWarning, match=r"t\.stl: dropped 1 facet with two corners at the same point \(the first: facet 2\)"):
+        V, F = curvlib.read_mesh(path)
     assert len(V) == 4 and F.tolist() == [[0, 1, 2], [0, 2, 3]]
 
 
@@ -150,9 +151,10 @@ def test_error_index_out_of_range(tmp_path):
     _err(tmp_path / "b.obj", r"b\.obj, line 5: face refers to a vertex that does not exist \(the file has 3 vertices\)")
 
 
-def test_error_repeated_vertex_is_check_mesh_with_file_name(tmp_path):
+def test_only_faces_repeating_a_vertex_is_no_faces_left(tmp_path):
     (tmp_path / "b.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2\n")
-    _err(tmp_path / "b.obj", r"b\.obj: 1 face repeats a vertex, e\.g\. face 0")
+    with pytest.warns(curvlib.MeshWarning, match=r"b\.obj: dropped 1 face that list a vertex twice \(the first: face 0, line 4\)"):
+        _err(tmp_path / "b.obj", r"b\.obj: the file has no faces left after dropping the 1 that list a vertex twice")
 
 
 def test_error_off_header_and_truncation(tmp_path):
@@ -210,3 +212,111 @@ def test_error_stl(tmp_path, sphere):
     _err(path, r"m\.stl: ASCII STL with 80 facets but 239 vertex lines")
     (tmp_path / "s.stl").write_bytes(b"short")
     _err(tmp_path / "s.stl", r"s\.stl: neither an ASCII STL")
+
+
+# ---- PLY with other properties (issue 14, item 1) ----------------------------------------------
+
+def _tetra():
+    V = np.array([[1.0, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]])
+    F = np.array([[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2]])
+    return V, F
+
+
+def _meshlab_ply(V, F, fmt, normals=True, colours=True, quality=True, flags=True, texcoord=False):
+    """A PLY with the property order of PyMeshLab's default save, built by hand with struct.
+
+    vertex: x y z [nx ny nz] [red green blue alpha] [quality];
+    face: vertex_indices [red green blue alpha] [quality] [flags] [texcoord list].
+    """
+    import struct
+
+    vp = [("float", n) for n in "xyz"] + ([("float", n) for n in ("nx", "ny", "nz")] if normals else [])
+    vp += [("uchar", n) for n in ("red", "green", "blue", "alpha")] if colours else []
+    vp += [("float", "quality")] if quality else []
+    fp = [("uchar", n) for n in ("red", "green", "blue", "alpha")] if colours else []
+    fp += [("float", "quality")] if quality else []
+    fp += [("int", "flags")] if flags else []
+    head = ["ply", f"format {fmt} 1.0", "comment hand-made like MeshLab", f"element vertex {len(V)}"]
+    head += [f"property {t} {n}" for t, n in vp]
+    head += [f"element face {len(F)}", "property list uchar int vertex_indices"]
+    head += [f"property {t} {n}" for t, n in fp]
+    head += ["property list uchar float texcoord"] if texcoord else []
+    head += ["end_header"]
+    code = {"float": "f", "uchar": "B", "int": "i"}
+    vals_v = lambda i: list(V[i]) + ([0.0, 0.0, 1.0] if normals else []) + ([10, 20, 30, 255] if colours else []) + ([0.5] if quality else [])
+    vals_f = lambda f: ([1, 2, 3, 255] if colours else []) + ([0.25] if quality else []) + ([7] if flags else [])
+    if fmt == "ascii":
+        body = "".join(" ".join(str(x) for x in vals_v(i)) + "\n" for i in range(len(V)))
+        body += "".join(" ".join(["3"] + [str(i) for i in F[f]] + [str(x) for x in vals_f(f)]
+                                 + (["6"] + ["0.5"] * 6 if texcoord else [])) + "\n" for f in range(len(F)))
+        return ("\n".join(head) + "\n" + body).encode()
+    bo = "<" if fmt == "binary_little_endian" else ">"
+    out = ("\n".join(head) + "\n").encode()
+    for i in range(len(V)):
+        out += struct.pack(bo + "".join(code[t] for t, _ in vp), *vals_v(i))
+    for f in range(len(F)):
+        out += struct.pack(bo + "B3i", 3, *F[f]) + struct.pack(bo + "".join(code[t] for t, _ in fp), *vals_f(f))
+        if texcoord:
+            out += struct.pack(bo + "B6f", 6, *[0.5] * 6)
+    return out
+
+
+@pytest.mark.parametrize("fmt", ["binary_little_endian", "binary_big_endian", "ascii"])
+@pytest.mark.parametrize("opts", [{}, {"texcoord": True}, {"normals": False, "quality": False},
+                                  {"colours": False, "flags": False, "texcoord": True}])
+def test_ply_face_and_vertex_properties_after_the_index_list(tmp_path, fmt, opts):
+    V, F = _tetra()
+    path = tmp_path / "m.ply"
+    path.write_bytes(_meshlab_ply(V, F, fmt, **opts))
+    V2, F2, data = curvlib.read_mesh(path, point_data=True)
+    np.testing.assert_array_equal(V2, V)
+    np.testing.assert_array_equal(F2, F)
+    if opts.get("quality", True):
+        np.testing.assert_array_equal(data["quality"], 0.5)
+
+
+def test_ply_mixed_polygons_with_face_properties_walk(tmp_path):
+    """Variable-length face records (a quad and a triangle) with a colour after the list: the record walk."""
+    import struct
+
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [2, 0, 0]])
+    for bo, fmt in (("<", "binary_little_endian"), (">", "binary_big_endian")):
+        head = (f"ply\nformat {fmt} 1.0\nelement vertex 5\nproperty double x\nproperty double y\nproperty double z\n"
+                "element face 2\nproperty uchar red\nproperty list uchar uint vertex_indices\nproperty float quality\n"
+                "end_header\n").encode()
+        body = V.astype(bo + "f8").tobytes()
+        body += struct.pack(bo + "BB4If", 9, 4, 0, 1, 2, 3, 1.0) + struct.pack(bo + "BB3If", 9, 3, 1, 4, 2, 2.0)
+        (tmp_path / "m.ply").write_bytes(head + body)
+        V2, F2 = curvlib.read_mesh(tmp_path / "m.ply")
+        assert F2.tolist() == [[0, 1, 2], [0, 2, 3], [1, 4, 2]]
+        (tmp_path / "m.ply").write_bytes(head + body[:-3])
+        _err(tmp_path / "m.ply", r"m\.ply: truncated in the face element at face 1 of 2")
+
+
+def test_ply_written_by_trimesh_with_face_colours(tmp_path):
+    trimesh = pytest.importorskip("trimesh")
+    s = curvlib.shapes.icosphere(2)
+    m = trimesh.Trimesh(s.V, s.F, process=False)
+    m.visual.face_colors = np.tile([200, 10, 10, 255], (len(s.F), 1))
+    for encoding in ("binary", "ascii"):
+        path = tmp_path / f"{encoding}.ply"
+        path.write_bytes(trimesh.exchange.ply.export_ply(m, encoding=encoding))
+        assert b"property uchar red" in path.read_bytes()[:1000]
+        V, F = curvlib.read_mesh(path)
+        np.testing.assert_array_equal(F, s.F)
+        np.testing.assert_allclose(V, s.V, atol=1e-7)   # trimesh writes float32: 6e-8 relative rounding
+
+
+def test_ply_truncated_face_properties_do_not_blame_list_properties(tmp_path):
+    V, F = _tetra()
+    raw = _meshlab_ply(V, F, "binary_little_endian")
+    (tmp_path / "t.ply").write_bytes(raw[:-4])
+    with pytest.raises(MeshError, match=r"t\.ply: truncated in the face element") as err:
+        curvlib.read_mesh(tmp_path / "t.ply")
+    assert "list propert" not in str(err.value)
+
+
+def test_ply_header_without_index_list(tmp_path):
+    (tmp_path / "n.ply").write_text("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                    "property float z\nelement face 1\nproperty int flags\nend_header\n0 0 0\n1 0 0\n0 1 0\n7\n")
+    _err(tmp_path / "n.ply", r"n\.ply: the PLY face element has no vertex index list")

@@ -1,0 +1,156 @@
+"""Weld coincident vertices: curvlib.merge_vertices."""
+
+from typing import NamedTuple
+
+import numpy as np
+
+from .check_mesh import MeshError, _check_face_array, _check_vertices
+
+__all__ = ["merge_vertices", "MergedVertices"]
+
+
+class MergedVertices(NamedTuple):
+    """Result of :func:`merge_vertices`."""
+
+    #: (k, 3) float64: one vertex per group of coincident input vertices, in order of first occurrence.
+    V: np.ndarray
+    #: (m, 3) int64: the faces, renumbered (a face may now repeat a vertex: see :func:`clean_mesh`).
+    F: np.ndarray
+    #: (n,) int64: for every input vertex, its index in the new V (so ``V_new[vertex_map] ~ V_old``).
+    vertex_map: np.ndarray
+
+
+_MIX = (np.uint64(0x9E3779B97F4A7C15), np.uint64(0xC2B2AE3D27D4EB4F), np.uint64(0x165667B19E3779F9))
+
+
+def _exact_groups(V):
+    """For (n, 3) float64 V: ``(rep, k)``, rep[i] = smallest index with bitwise-equal coordinates (-0.0 == 0.0).
+
+    One 64-bit hash per vertex, one sort of the hashes; rows that share a
+    hash are compared exactly, and a hash collision (rows that differ) falls
+    back to an exact row sort. ``k`` is the number of distinct rows.
+    """
+    n = len(V)
+    W = np.ascontiguousarray(V, dtype=np.float64) + 0.0       # -0.0 + 0.0 == +0.0: one bit pattern for zero
+    B = W.view(np.uint64).reshape(n, 3)
+    h = (B[:, 0] * _MIX[0]) ^ (B[:, 1] * _MIX[1]) ^ (B[:, 2] * _MIX[2])   # wraps modulo 2**64
+    h ^= h >> np.uint64(31)
+    order = np.argsort(h, kind="stable")
+    hs = h[order]
+    start = np.empty(n, bool)
+    start[:1] = True
+    np.not_equal(hs[1:], hs[:-1], out=start[1:])
+    if start.all():
+        return np.arange(n), n
+    run = np.cumsum(start) - 1
+    first = order[start][run]                                 # stable sort: the smallest index of each run
+    if not (B[order] == B[first]).all():                      # a collision: different rows, same hash
+        _, inv = np.unique(B, axis=0, return_inverse=True)
+        inv = inv.ravel()
+        first_of = np.full(int(inv.max()) + 1, n, np.int64)
+        np.minimum.at(first_of, inv, np.arange(n))
+        rep = first_of[inv]
+        return rep, len(first_of)
+    rep = np.empty(n, np.int64)
+    rep[order] = first
+    return rep, int(start.sum())
+
+
+def _groups_within(V, tol):
+    """rep[i] = smallest index of the vertices linked to i by chains of distances <= tol."""
+    import scipy.sparse as sp
+    from scipy.sparse.csgraph import connected_components
+    from scipy.spatial import cKDTree
+
+    n = len(V)
+    pairs = cKDTree(V).query_pairs(tol, output_type="ndarray")
+    if len(pairs) == 0:
+        return np.arange(n)
+    A = sp.coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
+    k, lab = connected_components(A, directed=False)
+    first_of = np.full(k, n, np.int64)
+    np.minimum.at(first_of, lab, np.arange(n))
+    return first_of[lab]
+
+
+def _renumber(rep):
+    """vertex_map from representatives: representatives keep their order."""
+    n = len(rep)
+    is_rep = rep == np.arange(n)
+    new = np.cumsum(is_rep) - 1
+    return new[rep], np.flatnonzero(is_rep)
+
+
+def merge_vertices(V, F, tol=0.0):
+    """Weld coincident vertices into one and renumber the faces.
+
+    With ``tol=0`` (default) vertices are merged when their coordinates are
+    bitwise equal (``-0.0`` equals ``0.0``): the duplicates that mesh tools
+    create when they split a surface at texture seams, normal creases or
+    per-face storage (STL). With ``tol > 0``, vertices closer than `tol`
+    (Euclidean distance ``<= tol``) are merged, and so, transitively, are
+    chains of such vertices; each group keeps the coordinates of its first
+    vertex (no averaging).
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+    F : (m, 3) int array
+        Faces; repeated vertices are allowed here (this is a cleaning tool).
+    tol : float, optional
+        Distance below which vertices are merged; 0 (default) merges
+        exact duplicates only.
+
+    Returns
+    -------
+    MergedVertices
+        Named tuple ``(V, F, vertex_map)``: the k distinct vertices in
+        order of first occurrence, the renumbered faces, and for each input
+        vertex its new index. Without duplicates, V and F come back equal
+        to the input and ``vertex_map`` is ``arange(n)``. Faces are not
+        removed: a face whose corners were merged now repeats a vertex;
+        :func:`clean_mesh` also drops those.
+
+    Raises
+    ------
+    MeshError
+        For invalid V (:func:`check_mesh`'s rules), F that is not an (m, 3)
+        integer array of indices into V, or a negative or non-finite `tol`.
+
+    See Also
+    --------
+    clean_mesh, read_mesh
+
+    Notes
+    -----
+    Exact merging costs one 64-bit hash per vertex and one sort (about
+    0.1 s for a million vertices); merging within a tolerance uses a
+    k-d tree (:class:`scipy.spatial.cKDTree`).
+
+    Examples
+    --------
+    A square stored as two separate triangles (six corners, four points):
+
+    >>> import numpy as np, curvlib
+    >>> V = np.array([[0., 0, 0], [1, 0, 0], [1, 1, 0], [0, 0, 0], [1, 1, 0], [0, 1, 0]])
+    >>> F = np.array([[0, 1, 2], [3, 4, 5]])
+    >>> W, G, vmap = curvlib.merge_vertices(V, F)
+    >>> len(W), G.tolist(), vmap.tolist()
+    (4, [[0, 1, 2], [0, 2, 3]], [0, 1, 2, 0, 2, 3])
+    """
+    V = _check_vertices(V)
+    F = _check_face_array(F)
+    if len(F) and F.max() >= len(V):
+        f = int(np.flatnonzero((F >= len(V)).any(axis=1))[0])
+        raise MeshError(f"F references vertex {int(F[f].max())} (face {f}: {F[f].tolist()}), but V has only {len(V)} vertices")
+    try:
+        tol = float(tol)
+    except (TypeError, ValueError):
+        raise MeshError(f"tol must be a non-negative distance; got {tol!r}") from None
+    if not (tol >= 0 and np.isfinite(tol)):
+        raise MeshError(f"tol must be a non-negative finite distance; got {tol!r}")
+    rep = _exact_groups(V)[0] if tol == 0 else _groups_within(V, tol)
+    vmap, keep = _renumber(rep)
+    if len(keep) == len(V):
+        return MergedVertices(V, F, vmap)
+    return MergedVertices(V[keep], vmap[F], vmap)
