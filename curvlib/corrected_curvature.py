@@ -9,7 +9,7 @@ from .check_mesh import MeshError, check_mesh
 
 __all__ = ["corrected_curvature"]
 
-_HK = ("measures", "tensor")
+_HK = ("tensor", "measures")
 
 
 def _face_measures(V, F, U):
@@ -30,7 +30,7 @@ def _face_measures(V, F, U):
     return mu0, mu1, mu2, muXY
 
 
-def corrected_curvature(V, F, *, rings=1, normals=None, hk="measures"):
+def corrected_curvature(V, F, *, rings=1, normals=None, hk="tensor"):
     """Curvatures from the interpolated corrected curvature measures (CGAL 6's estimator).
 
     With the vertex normals u linearly interpolated on each face
@@ -45,15 +45,27 @@ def corrected_curvature(V, F, *, rings=1, normals=None, hk="measures"):
       (X x x01) - u01[Y] (X x x02))``, as in CGAL), ``~ -II mu0``.
 
     Per vertex the measures are summed over a neighbourhood (the faces that
-    touch its ``(rings - 1)``-ring; default 1: the incident faces) and
-    ``H = sum mu1 / (2 sum mu0)``, ``K = sum mu2 / sum mu0``. The principal
-    curvatures and directions are the eigen-decomposition of
+    touch its ``(rings - 1)``-ring; default 1: the incident faces). The
+    principal curvatures and directions are the eigen-decomposition of
     ``-sym(sum muXY) / sum mu0`` restricted to the vertex's tangent plane
     (orthonormal frame of its normal u), as CGAL does (it adds a large
     multiple of ``u u^T`` to push the normal eigenvalue away; restricting to
     the tangent plane is the same). The measures converge (to the smooth
     ones) when the normals do; with exact normals on a sphere mu1 gives
     ``H = 1/R`` to rounding.
+
+    H and K: by default (``hk="tensor"``) they are those of the principal
+    curvatures, ``H = (kmin + kmax) / 2`` and ``K = kmin kmax``, the rule
+    every curvlib estimator follows. The paper [1]_ (and CGAL, which returns
+    them as separate maps) also estimates H and K by the scalar measures,
+    ``H = sum mu1 / (2 sum mu0)`` and ``K = sum mu2 / sum mu0``; these are
+    not the trace and determinant of the anisotropic tensor on a given mesh
+    (they agree only in the limit), so on a coarse or sharp mesh they differ
+    from the tensor's (on pyvista's bunny, by up to about 15 where ``|H|``
+    reaches about 90). ``hk="measures"`` returns them in the K and H fields,
+    beside the tensor's kmin, kmax: the one documented exception to
+    ``H = (kmin + kmax) / 2``, for when the scalar measures themselves are
+    wanted (on clean tori their H and K errors are about half the tensor's).
 
     Pointwise, curvlib's convention (sphere positive); flipping the faces
     (and the normals) negates H, kmin, kmax and swaps kmin with kmax.
@@ -71,9 +83,10 @@ def corrected_curvature(V, F, *, rings=1, normals=None, hk="measures"):
         Neighbourhood size (default 1, the incident faces).
     normals : (n, 3) float array, optional
         Vertex normals u (e.g. exact ones); default Max's weights.
-    hk : {"measures", "tensor"}, optional
-        Where H and K come from: the measures mu1, mu2 (default) or the
-        tensor's ``(kmin + kmax) / 2`` and ``kmin kmax``.
+    hk : {"tensor", "measures"}, optional
+        Where H and K come from: the tensor's ``(kmin + kmax) / 2`` and
+        ``kmin kmax`` (default), or the scalar measures mu1, mu2 (then H and
+        K are not those of kmin, kmax; see above).
 
     Returns
     -------
@@ -99,9 +112,12 @@ def corrected_curvature(V, F, *, rings=1, normals=None, hk="measures"):
     >>> import numpy as np, curvlib
     >>> s = curvlib.shapes.icosphere(3, radius=2.0)
     >>> c = curvlib.corrected_curvature(s.V, s.F, normals=s.N)
-    >>> bool(np.allclose(c.H, 0.5, rtol=1e-12))        # exact normals: exact H
-    True
     >>> bool(np.allclose(c.kmin, 0.5, rtol=0.01) and np.allclose(c.K, 0.25, rtol=0.01))
+    True
+    >>> bool(np.array_equal(c.H, (c.kmin + c.kmax) / 2) and np.array_equal(c.K, c.kmin * c.kmax))
+    True
+    >>> m = curvlib.corrected_curvature(s.V, s.F, normals=s.N, hk="measures")
+    >>> bool(np.allclose(m.H, 0.5, rtol=1e-12))        # the mu1 measure, exact normals: exact H
     True
     """
     rings = check_rings(rings)

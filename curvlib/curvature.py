@@ -27,7 +27,13 @@ def _from_hk(V, F, method, area="mixed"):
         K = gaussian_curvature(V, F, area=area)
     k = principal_curvatures_from_hk(H, K)
     nan = np.full((len(V), 3), np.nan)
-    return Curvature(K, H, k.kmin, k.kmax, nan, nan.copy())
+    out = Curvature(K, H, k.kmin, k.kmax, nan, nan.copy())
+    unref = np.ones(len(V), bool)
+    unref[F.ravel()] = False
+    if unref.any():   # no estimate at an unreferenced vertex: NaN, as the tensor methods give
+        for x in out[:4]:
+            x[unref] = np.nan
+    return out
 
 
 def _dispatch():
@@ -82,10 +88,16 @@ def curvature(V, F, method="rusinkiewicz", **options):
                             "quadric"
     ======================  =======================================  ===============================
 
-    For the tensor methods (all but "cotan" and "dihedral")
-    ``K = kmin kmax`` and ``H = (kmin + kmax) / 2`` from the tensor, except
-    "corrected" with ``hk="measures"`` (default), whose H and K are the
-    measures ``mu1 / (2 mu0)`` and ``mu2 / mu0``. See each estimator's
+    One result, one rule: every method returns ``H = (kmin + kmax) / 2``
+    and, for the tensor methods (all but "cotan" and "dihedral"),
+    ``K = kmin kmax``, both from the tensor's principal values ("corrected"
+    too, by default; its option ``hk="measures"`` instead puts the scalar
+    measures ``mu1 / (2 mu0)`` and ``mu2 / mu0`` in H and K, the documented
+    exception). "cotan" and "dihedral" keep the angle-defect K (it sums to
+    ``2 pi chi`` exactly) and derive ``kmin, kmax = H -/+ sqrt(H^2 - K)``,
+    so ``K = kmin kmax`` wherever ``H^2 >= K``; where the two estimates give
+    ``H^2 < K`` (near umbilics, e.g. on a sphere) the root is clamped to 0,
+    ``kmin = kmax = H`` and ``kmin kmax = H^2 < K``. See each estimator's
     docstring for boundary behaviour; in short, boundary vertices get a
     one-sided estimate (0 for K with "cotan" / "dihedral", as
     :func:`gaussian_curvature`).
@@ -99,9 +111,11 @@ def curvature(V, F, method="rusinkiewicz", **options):
     "rusinkiewicz" also where all faces are slivers too thin for its
     per-face fit; "quadric" also where the fit is singular or has too few
     points, e.g. in components of fewer than 8 vertices, and "jet" where
-    even the quadric it falls back to is). "cotan" and "dihedral" give 0 at unreferenced
-    vertices and raise where a vertex's dual cell has zero area (all its
-    faces degenerate) or where the faces are inconsistently oriented.
+    even the quadric it falls back to is). Every method gives NaN in K, H,
+    kmin and kmax at unreferenced vertices (vertices no face uses: there is
+    no surface there to estimate). "cotan" and "dihedral" raise where a
+    vertex's dual cell has zero area (all its faces degenerate) or where the
+    faces are inconsistently oriented.
 
     Parameters
     ----------

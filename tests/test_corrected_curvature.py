@@ -12,7 +12,7 @@ from ._curvature_meshes import check_cylinder, check_frames, measured_order
 
 def test_sphere_exact_normals():
     s = curvlib.shapes.icosphere(3, radius=2.0)
-    c = curvlib.corrected_curvature(s.V, s.F, normals=s.N)
+    c = curvlib.corrected_curvature(s.V, s.F, normals=s.N, hk="measures")
     np.testing.assert_allclose(c.H, 0.5, rtol=1e-12)        # mu1 = 2 mu0 / R exactly
     np.testing.assert_allclose(c.K, 0.25, rtol=2e-3)
     np.testing.assert_allclose([c.kmin, c.kmax], 0.5, rtol=0.01)
@@ -43,10 +43,19 @@ def test_second_order_convergence(name):
 
 def test_hk_option():
     s = curvlib.shapes.icosphere(3, radius=2.0)
-    c = curvlib.corrected_curvature(s.V, s.F, hk="tensor")
-    np.testing.assert_allclose(c.K, c.kmin * c.kmax)
-    np.testing.assert_allclose(c.H, (c.kmin + c.kmax) / 2)
-    with pytest.raises(curvlib.MeshError, match="unknown hk 'both'; choose one of measures, tensor"):
+    rng = np.random.default_rng(2)
+    V = s.V * (1 + 0.05 * rng.uniform(-1, 1, (len(s.V), 1)))
+    c = curvlib.corrected_curvature(V, s.F)                    # default: hk="tensor"
+    for x, y in zip(c, curvlib.corrected_curvature(V, s.F, hk="tensor")):
+        np.testing.assert_array_equal(x, y)
+    np.testing.assert_allclose(c.K, c.kmin * c.kmax, rtol=1e-15)
+    np.testing.assert_allclose(c.H, (c.kmin + c.kmax) / 2, rtol=1e-15)
+    m = curvlib.corrected_curvature(V, s.F, hk="measures")    # the scalar measures: same tensor
+    np.testing.assert_array_equal(m.kmin, c.kmin)
+    np.testing.assert_array_equal(m.dmax, c.dmax)
+    # on a noisy mesh they are not the tensor's trace and determinant (measured: up to 0.18 in H)
+    assert np.abs(m.H - c.H).max() > 0.01
+    with pytest.raises(curvlib.MeshError, match="unknown hk 'both'; choose one of tensor, measures"):
         curvlib.corrected_curvature(s.V, s.F, hk="both")
 
 
@@ -70,7 +79,7 @@ def test_blocked_measures_equal_the_plain_formulas(rings):
         T1, T2 = tangent_frames(U)
         ab = [-np.einsum("ni,nij,nj->n", P, M, Q) / S[:, 0] for P, Q in ((T1, T1), (T1, T2), (T2, T2))]
         kmin, kmax, _, _ = principal_from_tensor(*ab, T1, T2)
-        c = curvlib.corrected_curvature(V, F, rings=rings)
+        c = curvlib.corrected_curvature(V, F, rings=rings, hk="measures")
         np.testing.assert_allclose(c.H, S[:, 1] / (2 * S[:, 0]), rtol=1e-12, atol=1e-12)
         np.testing.assert_allclose(c.K, S[:, 2] / S[:, 0], rtol=1e-12, atol=1e-12)
         np.testing.assert_allclose(c.kmin, kmin, rtol=1e-12, atol=1e-12)

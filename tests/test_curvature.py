@@ -38,8 +38,7 @@ def test_every_method_on_the_sphere(method):
     if method in ("cotan", "dihedral"):
         assert np.isnan(c.dmin).all() and np.isnan(c.dmax).all()   # documented: no directions
     else:
-        if method != "corrected":     # corrected's K, H are the measures mu2, mu1 (hk="measures")
-            np.testing.assert_allclose(c.K, c.kmin * c.kmax)
+        np.testing.assert_allclose(c.K, c.kmin * c.kmax)
         check_frames(c)
 
 
@@ -117,9 +116,47 @@ def test_hk_methods_on_the_awkward_mesh():
     V = np.c_[x.ravel(), y.ravel(), 0.1 * (x * x + y * y).ravel()]
     V = np.vstack([V, [9.0, 9, 9]])
     F = curvlib.shapes.grid_faces(5, 5, periodic_u=False, periodic_v=False)
-    c = curvlib.curvature(V, F, "cotan")
-    assert c.kmin[25] == 0 and c.K[25] == 0          # unreferenced: 0, as mean_curvature
-    assert np.isfinite(c.kmin).all() and np.isnan(c.dmin).all()
+    for method in ("cotan", "dihedral"):
+        c = curvlib.curvature(V, F, method)
+        assert all(np.isnan(x[25]) for x in c[:4])    # unreferenced: NaN, as every method
+        assert np.isfinite(c.kmin[:25]).all() and np.isnan(c.dmin).all()
+
+
+def _jittered_torus():
+    m = torus(16)
+    rng = np.random.default_rng(11)
+    h = curvlib.edge_lengths(m.V, m.F).mean()
+    return m.V + 0.2 * h * rng.uniform(-1, 1, m.V.shape), m.F
+
+
+@pytest.mark.parametrize("method", curvlib.METHODS)
+@pytest.mark.parametrize("mesh", ["torus", "jittered torus"])
+def test_one_result_one_rule(method, mesh):
+    V, F = (torus(16).V, torus(16).F) if mesh == "torus" else _jittered_torus()
+    c = curvlib.curvature(V, F, method)
+    # H is the mean of the principal values for every method (to rounding: one addition and a halving)
+    np.testing.assert_allclose(c.H, (c.kmin + c.kmax) / 2, rtol=1e-14, atol=1e-14 * np.abs(c.H).max())
+    if method in ("cotan", "dihedral"):
+        # documented: K is the angle defect; kmin kmax = K except where H^2 < K clamps the root
+        ok = c.H ** 2 >= c.K
+        assert ok.mean() > 0.2                      # the torus has saddles and convex parts: both occur
+        np.testing.assert_allclose((c.kmin * c.kmax)[ok], c.K[ok], rtol=1e-9, atol=1e-9 * np.abs(c.K).max())
+        np.testing.assert_allclose((c.kmin * c.kmax)[~ok], c.H[~ok] ** 2, rtol=1e-14)
+    else:
+        np.testing.assert_allclose(c.K, c.kmin * c.kmax, rtol=1e-14, atol=1e-14 * np.abs(c.K).max())
+
+
+@pytest.mark.parametrize("method", curvlib.METHODS)
+def test_unreferenced_vertices_are_nan_for_every_method(method):
+    m = torus(8)
+    V = np.vstack([m.V[:5], [[7.0, 7, 7]], m.V[5:]])      # vertex 5 unreferenced
+    F = np.where(m.F >= 5, m.F + 1, m.F)
+    c = curvlib.curvature(V, F, method)
+    assert all(np.isnan(x[5]).all() for x in c)
+    keep = np.arange(len(V)) != 5
+    ref = curvlib.curvature(m.V, m.F, method)
+    for x, y in zip(c, ref):
+        np.testing.assert_allclose(x[keep], y, rtol=1e-12, atol=1e-12)
 
 
 def test_errors():
@@ -178,6 +215,11 @@ def test_fused_cotan_path_equals_the_composable_functions(area, method):
         K, H = want
         Vc, Fc = curvlib.check_mesh(V, F)
         A = curvlib.vertex_areas(Vc, Fc, kind=area)
+        unref = np.bincount(Fc.ravel(), minlength=len(Vc)) == 0
+        # the composable functions give 0 at unreferenced vertices, curvature() NaN (every method)
+        assert np.isnan(got.H[unref]).all() and np.isnan(got.K[unref]).all(), name
+        K, H, A = np.where(unref, 0.0, K), np.where(unref, 0.0, H), np.where(unref, 0.0, A)
+        got = got._replace(K=np.where(unref, 0.0, got.K), H=np.where(unref, 0.0, got.H))
         np.testing.assert_allclose(got.H, H, rtol=0, atol=1e-12 * max(np.abs(H).max(), 1e-300), err_msg=name)
         np.testing.assert_allclose(got.K * A, K * A, rtol=0, atol=1e-12, err_msg=name)
         assert np.array_equal(got.K == 0, K == 0), name
