@@ -49,10 +49,11 @@ def check_face_second_fundamental_form(fn):
     off. Returns None if every face's II agrees to 1e-8 x max|II|;
     otherwise an AssertionError names the mesh, face, expected and obtained
     matrices and the likely cause when known: the sign, the chapter's
-    typeset second components (erratum 5), edges not labelled by their
-    opposite vertex (erratum 6), a frame that is not orthonormal (erratum
-    7) or is left-handed or in the order (B, T), a non-symmetric II (solve
-    for three unknowns, erratum 8), a factor 2.
+    typeset second components (erratum 5 on the book's errata page),
+    edges not labelled by their opposite vertex (erratum 6), a frame that
+    is not orthonormal (erratum 7) or is left-handed or in the order
+    (B, T), a non-symmetric II (solve for three unknowns, erratum 8), a
+    factor 2.
 
     Parameters
     ----------
@@ -88,16 +89,16 @@ def check_face_second_fundamental_form(fn):
             raise AssertionError(f"{check}: II is not symmetric on the mesh '{mesh.name}' (largest "
                                  f"|II[0,1] - II[1,0]| = {asym:.3g}).\nLikely cause: the four entries solved "
                                  "independently; II is symmetric, so solve the six equations for the three "
-                                 "unknowns (e, f, g) by least squares (erratum 8)")
+                                 "unknowns (e, f, g) by least squares (erratum 8 on the book's errata page)")
         flip_f = np.array([[1.0, -1.0], [-1.0, 1.0]])
         variants = [
             ("a sign flip: with curvlib's II = v . dn(w) and outward faces a sphere has II = +I/R; the second "
              "components are (n_a - n_b) . B with dn0 = n2 - n1, dn1 = n0 - n2, dn2 = n1 - n0", lambda: -expected),
-            ("the chapter's typeset second components (n2 . n1) . v; they are (n2 - n1) . v (erratum 5)",
+            ("the chapter's typeset second components (n2 . n1) . v; they are (n2 - n1) . v (erratum 5 on the book's errata page)",
              lambda: curvlib.face_second_fundamental_forms(V, F, normals=N, _typeset=True).II),
             ("edges not labelled by their opposite vertex: e0 = v2 - v1 goes with n2 - n1, e1 = v0 - v2 with "
-             "n0 - n2, e2 = v1 - v0 with n1 - n0 (erratum 6)", lambda: _form_variant(V, F, N, labels="from")),
-            ("the frame is orthogonal but not orthonormal: normalise T = e0 / |e0| (erratum 7)",
+             "n0 - n2, e2 = v1 - v0 with n1 - n0 (erratum 6 on the book's errata page)", lambda: _form_variant(V, F, N, labels="from")),
+            ("the frame is orthogonal but not orthonormal: normalise T = e0 / |e0| (erratum 7 on the book's errata page)",
              lambda: _form_variant(V, F, N, frame="raw")),
             ("the frame in the order (B, T): the first axis is T = e0 / |e0|", lambda: expected[:, ::-1, ::-1]),
             ("a left-handed frame (the off-diagonal f has the wrong sign): B = nf x T, with nf = (v1 - v0) x "

@@ -58,7 +58,7 @@ def check_mean_curvature(fn):
         variants = [
             ("a sign flip: with outward faces a sphere has H = +1/R (curvlib's II = v . dn(w)); the area gradient "
              "points outward on a convex surface", lambda: -expected),
-            ("a factor 2: the area gradient is 2 H n A, so divide its normal part by 2 A (erratum 4)",
+            ("a factor 2: the area gradient is 2 H n A, so divide its normal part by 2 A (erratum 4 on the book's errata page)",
              lambda: 2 * expected),
             ("a factor 1/2: the area gradient is 2 H n A (with H = (kmin + kmax)/2), so divide by 2 A, not 4 A",
              lambda: expected / 2),

@@ -49,10 +49,10 @@ def check_taubin_tensor(fn):
     Returns None if kmin and kmax agree to 1e-8 x max|k| at every vertex;
     otherwise an AssertionError names the mesh, vertex, expected and
     obtained ``(kmin, kmax)`` and the likely cause when known: the chapter's
-    sign of kappa_vu (erratum 3), the eigenvalues of M returned without the
-    inversion of exercise 5.6, swapped or unsorted values, two of the 3x3
-    eigenvalues picked by order (one is the normal's 0, erratum 10), the
-    tangent projection of t_vu missing, uniform weights, a factor 2.
+    sign of kappa_vu (erratum 3 on the book's errata page), the
+    eigenvalues of M returned without the inversion of exercise 5.6,
+    swapped or unsorted values, two of the 3x3 eigenvalues picked by order
+    (one is the normal's 0, erratum 10), the tangent projection of t_vu missing, uniform weights, a factor 2.
 
     Parameters
     ----------
@@ -86,7 +86,7 @@ def check_taubin_tensor(fn):
         expected = np.stack([c.kmin, c.kmax], axis=1)
         lam = np.stack([(3 * c.kmin + c.kmax) / 8, (c.kmin + 3 * c.kmax) / 8], axis=1)
         variants = [
-            ("the chapter's sign kappa_vu = +2 n.(u - v)/|u - v|^2 (erratum 3); curvlib's is -2 n.(u - v)/|u - v|^2, "
+            ("the chapter's sign kappa_vu = +2 n.(u - v)/|u - v|^2 (erratum 3 on the book's errata page); curvlib's is -2 n.(u - v)/|u - v|^2, "
              "so that a sphere is positive", lambda: -expected[:, ::-1]),
             ("the eigenvalues l1, l2 of M returned as they are: invert them, kmin = 3 l1 - l2, kmax = 3 l2 - l1 "
              "(exercise 5.6)", lambda: lam),
@@ -95,10 +95,10 @@ def check_taubin_tensor(fn):
              lambda: np.where(np.isclose(np.sort(got, 1), expected, rtol=1e-6, atol=1e-9).all(1, keepdims=True),
                               got, np.nan)),
             ("two of the three eigenvalues of the 3x3 matrix picked by their order: one of them is the normal's 0, "
-             "which ordering cannot identify; restrict M to the tangent plane first (erratum 10)",
+             "which ordering cannot identify; restrict M to the tangent plane first (erratum 10 on the book's errata page)",
              lambda: np.stack(_taubin_variant(V, F, eig="top"), 1)),
             ("two of the three eigenvalues of the 3x3 matrix picked by their order: one of them is the normal's 0, "
-             "which ordering cannot identify; restrict M to the tangent plane first (erratum 10)",
+             "which ordering cannot identify; restrict M to the tangent plane first (erratum 10 on the book's errata page)",
              lambda: np.stack(_taubin_variant(V, F, eig="bottom"), 1)),
             ("t_vu is not projected on the tangent plane: t_vu = normalize((I - n n^T)(u - v))",
              lambda: np.stack(_taubin_variant(V, F, project=False), 1)),
