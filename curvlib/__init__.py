@@ -24,6 +24,7 @@ from .edges import EdgeTopology, edges
 from .boundary_vertices import boundary_edge_count, boundary_vertices
 from .boundary_loops import boundary_loops
 from .euler_characteristic import euler_characteristic
+from .manifold import Manifold, manifold
 
 # Gaussian curvature (§5.7.2)
 from .angle_defect import angle_defect, angle_defect_intrinsic
@@ -74,7 +75,7 @@ __all__ = [
     "MeshError", "MeshWarning", "check_mesh",
     "edge_lengths", "internal_angles", "internal_angles_intrinsic", "face_areas",
     "VERTEX_AREA_KINDS", "corner_areas", "vertex_areas", "EdgeTopology", "edges",
-    "boundary_edge_count", "boundary_vertices", "boundary_loops", "euler_characteristic",
+    "boundary_edge_count", "boundary_vertices", "boundary_loops", "euler_characteristic", "Manifold", "manifold",
     "angle_defect", "angle_defect_intrinsic", "boundary_geodesic_curvature", "gaussian_curvature",
     "shapes",
     "face_normals", "VERTEX_NORMAL_WEIGHTINGS", "vertex_normals", "cotan_laplacian", "cotan_laplacian_intrinsic",
