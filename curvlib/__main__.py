@@ -1,10 +1,16 @@
-"""Command line: ``python -m curvlib MESH --method NAME [-o OUT.ply|OUT.vtp]``.
+"""Command line: ``python -m curvlib MESH [MESH ...] [--method NAME] [options] [-o OUT]``.
 
-Reads a triangle mesh (OBJ, PLY, OFF, STL), computes the curvature with
-:func:`curvlib.curvature`, prints a summary (counts, Euler characteristic,
-ranges of K, H, kmin, kmax, the Gauss-Bonnet check) and optionally writes the
-mesh with the per-vertex arrays attached. Errors (unreadable or invalid
-files, bad options) are reported in one line on stderr, exit status 2.
+Reads triangle meshes (OBJ, PLY, OFF, STL and whatever :func:`curvlib.read_mesh`
+reads), computes the curvature with :func:`curvlib.curvature` (every
+estimator option: ``--rings``, ``--degree``, ``--area``, ``--normals``),
+prints a summary per mesh (counts, Euler characteristic, ranges of K, H,
+kmin, kmax, the Gauss-Bonnet check, explained when non-manifold edges shift
+it) and optionally writes the per-vertex values and principal directions and
+per-face data (area, unit normal, the mean of K and H over the face's
+corners) as ``.ply``, ``.vtp``, ``.npz`` or ``.csv``. With several meshes,
+``-o`` names a directory and ``--format`` the file type. Errors (unreadable
+or invalid files, bad options) are reported in one line on stderr, exit
+status 2; progress goes to stderr on long runs.
 """
 
 import argparse
@@ -14,17 +20,32 @@ import time
 
 import numpy as np
 
-_LARGE = 100_000   # faces; above this, progress goes to stderr
+_LARGE = 100_000   # faces; above this (or with several meshes), progress goes to stderr
+_OUT_FORMATS = (".ply", ".vtp", ".npz", ".csv")
 
 
 def _parser():
+    from . import __version__
     from .curvature import METHODS
+    from .vertex_areas import VERTEX_AREA_KINDS
+    from .vertex_normals import VERTEX_NORMAL_WEIGHTINGS
 
-    p = argparse.ArgumentParser(prog="python -m curvlib", description="Per-vertex curvature of a triangle mesh "
+    p = argparse.ArgumentParser(prog="python -m curvlib", description="Per-vertex curvature of triangle meshes "
                                 "(curvlib convention: outward normals, sphere of radius R has kmin = kmax = H = 1/R).")
-    p.add_argument("mesh", help="input mesh (.obj, .ply, .off, .stl)")
+    p.add_argument("mesh", nargs="+", help="input mesh(es) (.obj, .ply, .off, .stl, ...)")
     p.add_argument("--method", default="rusinkiewicz", choices=METHODS, help="estimator (default: rusinkiewicz)")
-    p.add_argument("-o", "--output", help="write the mesh with K, H, kmin, kmax, dmin, dmax attached (.ply or .vtp)")
+    p.add_argument("--rings", type=int, help="neighbourhood size in rings (quadric, normal_cycle, corrected, jet)")
+    p.add_argument("--degree", type=int, help="jet degree, 2 to 4 (jet)")
+    p.add_argument("--area", choices=VERTEX_AREA_KINDS + ("voronoi",),
+                   help="vertex or corner areas (cotan, dihedral: mixed, barycentric, circumcentric; "
+                        "rusinkiewicz: mixed, barycentric, voronoi)")
+    p.add_argument("--normals", choices=VERTEX_NORMAL_WEIGHTINGS,
+                   help="vertex normal weighting passed as normals= (rusinkiewicz, quadric, corrected, jet)")
+    p.add_argument("-o", "--output", help="write the results: a .ply, .vtp, .npz or .csv file (with several meshes: "
+                   "a directory, see --format)")
+    p.add_argument("--format", choices=[s[1:] for s in _OUT_FORMATS], default="ply",
+                   help="file type written into the -o directory with several meshes (default: ply)")
+    p.add_argument("--version", action="version", version=f"curvlib {__version__}")
     return p
 
 
@@ -33,22 +54,68 @@ def _range(x):
     return "no finite values" if len(x) == 0 else f"[{x.min():.6g}, {x.max():.6g}]"
 
 
+def _options(args, V, F):
+    """The estimator options given on the command line (curvature() rejects those a method does not take)."""
+    o = {k: getattr(args, k) for k in ("rings", "degree", "area") if getattr(args, k) is not None}
+    if args.normals is not None:
+        from .vertex_normals import vertex_normals
+
+        o["normals"] = vertex_normals(V, F, weighting=args.normals)
+    return o
+
+
+def _face_data(V, F, c):
+    from .face_areas import face_areas
+    from .face_normals import face_normals
+
+    N = face_normals(V, F)
+    with np.errstate(invalid="ignore"):
+        return {"area": face_areas(V, F), "normal": N, "K": c.K[F].mean(axis=1), "H": c.H[F].mean(axis=1)}
+
+
+def _flat(data):
+    """Per-column arrays: (n, 3) arrays become name_x, name_y, name_z."""
+    out = {}
+    for name, x in data.items():
+        if x.ndim == 2:
+            for k, axis in enumerate("xyz"):
+                out[f"{name}_{axis}"] = x[:, k]
+        else:
+            out[name] = x
+    return out
+
+
 def _write(path, V, F, c):
     suffix = path.suffix.lower()
+    faces = _face_data(V, F, c)
     if suffix == ".ply":
         from .write_mesh import write_mesh
 
-        data = {"K": c.K, "H": c.H, "kmin": c.kmin, "kmax": c.kmax}
-        for name in ("dmin", "dmax"):
-            for k, axis in enumerate("xyz"):
-                data[f"{name}_{axis}"] = getattr(c, name)[:, k]
-        write_mesh(path, V, F, point_data=data)
+        write_mesh(path, V, F, point_data=_flat(c._asdict()))
+        # write_mesh stores per-vertex data only: the face data go beside it
+        np.savez(path.with_name(path.stem + "_faces.npz"), **faces)
     elif suffix == ".vtp":
         from .plotting import to_pyvista
 
-        to_pyvista(V, F, **c._asdict()).save(str(path))
+        mesh = to_pyvista(V, F, **c._asdict())
+        for name, x in faces.items():
+            mesh.cell_data[f"face_{name}"] = x
+        mesh.save(str(path))
+    elif suffix == ".npz":
+        np.savez(path, V=V, F=F, **c._asdict(), **{f"face_{k}": x for k, x in faces.items()})
+    elif suffix == ".csv":
+        _write_csv(path, {"x": V[:, 0], "y": V[:, 1], "z": V[:, 2], **_flat(c._asdict())})
+        _write_csv(path.with_name(path.stem + "_faces.csv"),
+                   {"v0": F[:, 0], "v1": F[:, 1], "v2": F[:, 2], **_flat(faces)})
     else:
-        raise ValueError(f"output {str(path)!r}: unknown extension {suffix or '(none)'!r}; use .ply or .vtp")
+        raise ValueError(f"output {str(path)!r}: unknown extension {suffix or '(none)'!r}; use "
+                         f"{', '.join(_OUT_FORMATS)}")
+
+
+def _write_csv(path, columns):
+    names = list(columns)
+    table = np.column_stack([np.asarray(columns[k], dtype=np.float64) for k in names])
+    np.savetxt(path, table, delimiter=",", header=",".join(names), comments="", fmt="%.17g")
 
 
 def main(argv=None):
@@ -56,33 +123,66 @@ def main(argv=None):
     args = _parser().parse_args(argv)
     from .check_mesh import MeshError
 
+    import warnings
+
     try:
-        return _run(args)
+        with warnings.catch_warnings():   # MeshWarnings (dropped faces, a triangle soup) as one line on stderr
+            warnings.showwarning = lambda msg, cat, *a, **k: print(
+                f"python -m curvlib: {'warning' if cat.__name__ == 'MeshWarning' else cat.__name__}: {msg}", file=sys.stderr)
+            return _run(args)
     except (MeshError, OSError, ValueError) as err:
         print(f"python -m curvlib: error: {err}", file=sys.stderr)
         return 2
 
 
+def _outputs(args):
+    """The output path of every input mesh (None: no output)."""
+    paths = [pathlib.Path(m) for m in args.mesh]
+    if args.output is None:
+        return [None] * len(paths)
+    out = pathlib.Path(args.output)
+    if len(paths) == 1 and out.suffix:
+        if out.suffix.lower() not in _OUT_FORMATS:
+            raise ValueError(f"output {args.output!r}: unknown extension; use {', '.join(_OUT_FORMATS)}")
+        return [out]
+    if out.suffix and not out.is_dir():
+        raise ValueError(f"output {args.output!r}: with {len(paths)} meshes, -o must be a directory "
+                         f"(the files are named after the inputs, --format {args.format})")
+    out.mkdir(parents=True, exist_ok=True)
+    names = [p.stem + "." + args.format for p in paths]
+    if len(set(names)) < len(names):
+        raise ValueError("two input meshes have the same name: their outputs would overwrite each other")
+    return [out / name for name in names]
+
+
 def _run(args):
-    from . import angle_defect, boundary_geodesic_curvature, curvature, euler_characteristic
+    from .read_mesh import read_mesh
 
-    try:
-        from .read_mesh import read_mesh
-    except ImportError:  # pragma: no cover - read_mesh is part of the library
-        raise ValueError("curvlib.read_mesh is not available in this installation") from None
-    path = pathlib.Path(args.mesh)
-    if args.output is not None and pathlib.Path(args.output).suffix.lower() not in (".ply", ".vtp"):
-        raise ValueError(f"output {args.output!r}: unknown extension; use .ply or .vtp")
+    outputs = _outputs(args)
     t0 = time.perf_counter()
-    V, F = read_mesh(path)
-    large = len(F) > _LARGE
+    many = len(args.mesh) > 1
+    for i, (mesh, out) in enumerate(zip(args.mesh, outputs)):
+        path = pathlib.Path(mesh)
+        V, F = read_mesh(path)
+        large = many or len(F) > _LARGE
 
-    def progress(msg):
-        if large:
-            print(f"[{time.perf_counter() - t0:7.2f} s] {msg}", file=sys.stderr, flush=True)
+        def progress(msg):
+            if large:
+                where = f" {i + 1}/{len(args.mesh)} {path.name}:" if many else ""
+                print(f"[{time.perf_counter() - t0:7.2f} s]{where} {msg}", file=sys.stderr, flush=True)
+
+        if many and i:
+            print()
+        _one(args, path, V, F, out, progress)
+    return 0
+
+
+def _one(args, path, V, F, out, progress):
+    from . import angle_defect, boundary_geodesic_curvature, curvature, euler_characteristic
+    from .manifold import manifold
 
     progress(f"read {len(V)} vertices, {len(F)} faces; computing {args.method} curvature")
-    c = curvature(V, F, args.method)
+    c = curvature(V, F, args.method, **_options(args, V, F))
     progress("curvature done; Gauss-Bonnet check")
     chi = euler_characteristic(V, F)
     total = float(angle_defect(V, F).sum() + boundary_geodesic_curvature(V, F).sum())
@@ -93,13 +193,24 @@ def _run(args):
     nan = int((~np.isfinite(c.kmin)).sum())
     if nan:
         print(f"undefined {nan} vertices (NaN: unreferenced or without an estimate)")
+    gap = total - 2 * np.pi * chi
     print(f"Gauss-Bonnet  sum(angle defect) + sum(boundary turning) = {total:.12g}; "
-          f"2 pi chi = {2 * np.pi * chi:.12g}; difference {total - 2 * np.pi * chi:.3g}")
-    if args.output is not None:
-        progress(f"writing {args.output}")
-        _write(pathlib.Path(args.output), V, F, c)
-        print(f"wrote     {args.output}")
-    return 0
+          f"2 pi chi = {2 * np.pi * chi:.12g}; difference {gap:.3g}")
+    m = manifold(F, len(V))
+    if not m.is_manifold:
+        excess = int((m.edge_faces - 2).sum())
+        from .check_mesh import _count
+
+        print(f"non-manifold  {_count(len(m.edges), 'edge')} used by more than two faces, "
+              f"{_count(len(m.vertices), 'vertex', 'vertices')} whose faces are not one fan (curvlib.manifold lists them)")
+        if excess:
+            print(f"              the identity holds on manifold meshes only: each edge with c faces shifts the "
+                  f"sum by -(c - 2) pi, here -{excess} pi = {-np.pi * excess:.6g}; difference after that "
+                  f"{gap + np.pi * excess:.3g}")
+    if out is not None:
+        progress(f"writing {out}")
+        _write(out, V, F, c)
+        print(f"wrote     {out}")
 
 
 if __name__ == "__main__":

@@ -56,7 +56,7 @@ def _dispatch():
     }
 
 
-def curvature(V, F, method="rusinkiewicz", **options):
+def curvature(V, F=None, method="rusinkiewicz", **options):
     """Pointwise curvature at every vertex: ``K, H, kmin, kmax, dmin, dmax``.
 
     curvlib's convention throughout: outward (right-hand) face normals,
@@ -119,10 +119,13 @@ def curvature(V, F, method="rusinkiewicz", **options):
 
     Parameters
     ----------
-    V : (n, 3) float array
-        Vertex positions.
-    F : (m, 3) int array
-        Triangles, consistently oriented.
+    V : (n, 3) float array, or a mesh object
+        Vertex positions; or, with `F` omitted, anything :func:`as_mesh`
+        takes (a ``trimesh.Trimesh``, a ``pyvista.PolyData``, a ``(V, F)``
+        pair, a file path).
+    F : (m, 3) int array, optional
+        Triangles, consistently oriented (omitted when `V` is a mesh
+        object; ``curvature(mesh, "cotan")`` also works).
     method : str, optional
         One of :data:`METHODS`; default ``"rusinkiewicz"``.
     **options
@@ -156,11 +159,21 @@ def curvature(V, F, method="rusinkiewicz", **options):
     >>> c = curvlib.curvature(s.V, s.F, method="quadric", rings=3)
     >>> bool(np.allclose(c.H, 0.5, rtol=0.05))
     True
+    >>> import trimesh                                  # a trimesh (or pyvista) object directly
+    >>> c = curvlib.curvature(trimesh.Trimesh(s.V, s.F, process=False), "cotan")
+    >>> bool(np.allclose(c.H, 0.5, rtol=1e-3))
+    True
     >>> curvlib.curvature(s.V, s.F, method="taubin", rings=2)
     Traceback (most recent call last):
     ...
     curvlib.check_mesh.MeshError: method 'taubin' takes no options; got rings
     """
+    if F is None or isinstance(F, str):
+        from .as_mesh import as_mesh
+
+        if isinstance(F, str):    # curvature(mesh, "cotan")
+            method = F
+        V, F = as_mesh(V)
     table = _dispatch()
     if method not in table:
         raise MeshError(f"unknown curvature method {method!r}; choose one of {', '.join(METHODS)}")

@@ -248,3 +248,16 @@ def test_fused_cotan_path_blocking_and_threads(monkeypatch, block, threaded, loc
         A = curvlib.vertex_areas(V, F)
         np.testing.assert_allclose(c.H, H, rtol=0, atol=1e-12 * np.abs(H).max())
         np.testing.assert_allclose(c.K * A, K * A, rtol=0, atol=1e-12)
+
+
+def test_mesh_objects_are_accepted():
+    s = curvlib.shapes.icosphere(2)
+    want = curvlib.curvature(s.V, s.F, "quadric", rings=3)
+    trimesh = pytest.importorskip("trimesh")
+    pv = pytest.importorskip("pyvista")
+    poly = pv.PolyData(s.V, np.c_[np.full(len(s.F), 3), s.F].ravel())
+    for obj in (trimesh.Trimesh(s.V, s.F, process=False), poly, (s.V, s.F)):
+        for got in (curvlib.curvature(obj, method="quadric", rings=3), curvlib.curvature(obj, "quadric", rings=3)):
+            for x, y in zip(got, want):
+                np.testing.assert_array_equal(x, y)
+    np.testing.assert_array_equal(curvlib.curvature(poly).H, curvlib.curvature(s.V, s.F).H)

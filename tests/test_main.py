@@ -60,3 +60,82 @@ def test_errors_exit_2_without_traceback(tmp_path, sphere_file, capsys):
     with pytest.raises(SystemExit) as exc:          # argparse: unknown method, status 2
         cli.main([str(sphere_file), "--method", "libigl"])
     assert exc.value.code == 2 and "invalid choice" in capsys.readouterr().err
+
+
+def test_version():
+    r = _run("--version")
+    assert r.returncode == 0 and r.stdout.strip() == f"curvlib {curvlib.__version__}"
+
+
+def test_estimator_options_are_passed(sphere_file, capsys):
+    V, F = curvlib.read_mesh(sphere_file)
+    want = curvlib.curvature(V, F, "jet", rings=3, degree=2, normals=curvlib.vertex_normals(V, F, weighting="area"))
+    assert cli.main([str(sphere_file), "--method", "jet", "--rings", "3", "--degree", "2", "--normals", "area"]) == 0
+    out = capsys.readouterr().out
+    assert f"kmin      [{want.kmin.min():.6g}, {want.kmin.max():.6g}]" in out
+    want = curvlib.curvature(V, F, "cotan", area="barycentric")
+    assert cli.main([str(sphere_file), "--method", "cotan", "--area", "barycentric"]) == 0
+    assert f"H         [{want.H.min():.6g}, {want.H.max():.6g}]" in capsys.readouterr().out
+    # an option the method does not take is an error naming it
+    assert cli.main([str(sphere_file), "--method", "taubin", "--rings", "2"]) == 2
+    assert "takes no options; got rings" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("suffix", [".npz", ".csv", ".ply"])
+def test_npz_csv_outputs_with_directions_and_face_data(sphere_file, tmp_path, suffix):
+    out = tmp_path / f"out{suffix}"
+    assert cli.main([str(sphere_file), "-o", str(out)]) == 0
+    V, F = curvlib.read_mesh(sphere_file)
+    c = curvlib.curvature(V, F)
+    areas = curvlib.face_areas(V, F)
+    if suffix == ".npz":
+        d = np.load(out)
+        np.testing.assert_array_equal(d["dmax"], c.dmax)
+        np.testing.assert_array_equal(d["face_area"], areas)
+        np.testing.assert_array_equal(d["F"], F)
+    elif suffix == ".csv":
+        d = np.genfromtxt(out, delimiter=",", names=True)
+        np.testing.assert_array_equal(d["dmin_y"], c.dmin[:, 1])       # %.17g: exact round trip
+        f = np.genfromtxt(tmp_path / "out_faces.csv", delimiter=",", names=True)
+        np.testing.assert_array_equal(f["area"], areas)
+        np.testing.assert_array_equal(f["H"], c.H[F].mean(axis=1))
+    else:
+        d = np.load(tmp_path / "out_faces.npz")
+        np.testing.assert_allclose(d["normal"], curvlib.face_normals(V, F))
+
+
+def test_many_meshes_in_one_call(sphere_file, tmp_path, capsys):
+    t = curvlib.shapes.torus(n_major=16)
+    torus_file = tmp_path / "torus.obj"
+    curvlib.write_mesh(torus_file, t.V, t.F)
+    outdir = tmp_path / "results"
+    assert cli.main([str(sphere_file), str(torus_file), "-o", str(outdir), "--format", "npz"]) == 0
+    cap = capsys.readouterr()
+    assert "sphere.ply: 162 vertices" in cap.out and "torus.obj:" in cap.out
+    assert "1/2 sphere.ply" in cap.err and "2/2 torus.obj" in cap.err          # progress per file
+    assert sorted(p.name for p in outdir.iterdir()) == ["sphere.npz", "torus.npz"]
+    assert len(np.load(outdir / "torus.npz")["K"]) == len(t.V)
+    assert cli.main([str(sphere_file), str(torus_file), "-o", str(tmp_path / "x.ply")]) == 2
+    assert "must be a directory" in capsys.readouterr().err
+
+
+def test_non_manifold_gauss_bonnet_explained(tmp_path, capsys):
+    s = curvlib.shapes.icosphere(1)
+    e = curvlib.edges(s.F).E[0]
+    V = np.vstack([s.V, [[2.0, 2, 2]]])
+    F = np.vstack([s.F, [e[0], e[1], len(s.V)]])          # a fin: one edge with three faces
+    path = tmp_path / "fin.off"
+    curvlib.write_mesh(path, V, F)
+    assert cli.main([str(path), "--method", "cotan"]) == 0
+    out = capsys.readouterr().out
+    assert "difference -3.14" in out
+    assert "non-manifold  1 edge used by more than two faces, 2 vertices whose faces are not one fan" in out
+    assert "shifts the sum by -(c - 2) pi, here -1 pi" in out
+    gap = float(out.split("difference after that ")[1].split()[0])
+    assert abs(gap) < 1e-9
+    assert cli.main([str(tmp_path.parent / "missing.ply")]) == 2
+    capsys.readouterr()
+    s2 = tmp_path / "s.ply"
+    curvlib.write_mesh(s2, s.V, s.F)
+    assert cli.main([str(s2)]) == 0
+    assert "non-manifold" not in capsys.readouterr().out
