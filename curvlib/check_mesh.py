@@ -137,6 +137,7 @@ def _check_face_array(F, n=None):
         return np.zeros((0, 3), dtype=np.int64)
     if arr.ndim != 2 or arr.shape[1] != 3 or arr.dtype == bool or not np.issubdtype(arr.dtype, np.integer):
         raise MeshError(f"F must be an (m, 3) integer array; got shape {arr.shape} and dtype {arr.dtype}")
+    _check_unsigned(arr, _MAX_INDEX, "beyond the largest supported index 2**31 - 1")
     arr = np.ascontiguousarray(arr, dtype=np.int64)
     if arr.min() < 0:
         f = int(np.flatnonzero((arr < 0).any(axis=1))[0])
@@ -146,6 +147,14 @@ def _check_face_array(F, n=None):
         raise MeshError(f"F references vertex {int(arr[f].max())} (face {f}: {arr[f].tolist()}), "
                         f"beyond the largest supported index 2**31 - 1")
     return arr
+
+
+def _check_unsigned(arr, limit, why):
+    """Unsigned indices above `limit` are too large (checked before the cast to int64 wraps them negative)."""
+    if np.issubdtype(arr.dtype, np.unsignedinteger) and arr.size and int(arr.max()) > limit:
+        high = (arr > limit).any(axis=1)
+        f = int(np.flatnonzero(high)[0])
+        raise MeshError(f"F references vertex {int(arr[f].max())} (face {f}: {[int(i) for i in arr[f]]}), {why}")
 
 
 def _check_faces(F, n):
@@ -162,6 +171,7 @@ def _check_faces(F, n):
         raise MeshError(f"F must have shape (m, 3) (triangles); got shape {arr.shape}{hint}")
     if arr.shape[0] == 0:
         raise MeshError("F is empty: the mesh has no faces")
+    _check_unsigned(arr, n - 1, f"but V has only {_count(n, 'vertex', 'vertices')} (valid indices 0..{n - 1})")
     arr = np.ascontiguousarray(arr, dtype=np.int64)
     # fast path: two reductions instead of per-face masks (built only for the message)
     lo, hi = int(arr.min()), int(arr.max())

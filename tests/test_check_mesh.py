@@ -138,3 +138,15 @@ def test_every_public_mesh_function_validates(tetrahedron):
               curvlib.boundary_geodesic_curvature, curvlib.gaussian_curvature):
         with pytest.raises(MeshError, match="F references vertex 99"):
             f(V, bad_F)
+
+
+def test_huge_unsigned_index_is_not_called_negative():
+    _c = curvlib
+    V = np.eye(3)
+    for big in (2**63 + 5, 2**64 - 1):
+        F = np.array([[0, 1, big]], dtype=np.uint64)
+        with pytest.raises(_c.MeshError, match=rf"F references vertex {big} \(face 0: \[0, 1, {big}\]\), but V has only 3"):
+            _c.check_mesh(V, F)
+        with pytest.raises(_c.MeshError, match=rf"references vertex {big} .*beyond the largest supported index"):
+            _c.edges(F)
+    np.testing.assert_array_equal(_c.check_mesh(V, np.array([[0, 1, 2]], dtype=np.uint64))[1], [[0, 1, 2]])
