@@ -9,10 +9,13 @@ Contents, by topic:
   and the :mod:`~curvlib.smooth.catalogue` of classical surfaces;
 - differentials (§5.2): :func:`differential`, :func:`differential_along_curve`,
   :func:`gauss_map_differential`;
-- geodesic circles (5.9), (5.10): :func:`geodesic_circle`,
-  :func:`geodesic_circle_series`, :func:`jacobi_series`,
-  :func:`geodesic_circle_of_revolution`, :func:`curvature_from_circumference`,
-  :func:`curvature_from_area`;
+- geodesic circles (5.9), (5.10): about any point of any surface (or metric),
+  :func:`geodesic_circle_at` (series from the metric) and
+  :func:`shoot_geodesic_circle` (measured by shooting geodesics with scipy);
+  the constant-curvature closed forms :func:`geodesic_circle`; the
+  rotationally symmetric model :func:`geodesic_circle_series` with
+  :func:`jacobi_series`, and :func:`geodesic_circle_of_revolution`;
+  the limits :func:`curvature_from_circumference`, :func:`curvature_from_area`;
 - Gauss–Bonnet (5.11), (5.16): :func:`total_gaussian_curvature`,
   :func:`total_geodesic_curvature`;
 - intrinsic geometry from a metric alone (Theorema Egregium, §5.5):
@@ -28,10 +31,11 @@ from .parametric_surface import ParametricSurface, graph, surface_of_revolution
 from . import catalogue
 from .differential import differential, differential_along_curve, gauss_map_differential
 from .geodesic_circle import (
-    curvature_from_area, curvature_from_circumference, geodesic_circle, geodesic_circle_of_revolution,
+    GeodesicCircle, curvature_from_area, curvature_from_circumference, geodesic_circle, geodesic_circle_of_revolution,
     geodesic_circle_series, jacobi_series,
 )
 from .gauss_bonnet import total_gaussian_curvature, total_geodesic_curvature, Integral
+from .geodesic_disk import ShotGeodesicCircle, geodesic_circle_at, shoot_geodesic_circle
 from .metric import (
     MetricError, christoffel_symbols, gaussian_curvature_from_metric, laplace_beltrami, metric_of,
 )
@@ -40,7 +44,8 @@ __all__ = [
     "ParametricSurface", "graph", "surface_of_revolution", "catalogue",
     "differential", "differential_along_curve", "gauss_map_differential",
     "geodesic_circle", "geodesic_circle_series", "jacobi_series", "geodesic_circle_of_revolution",
-    "curvature_from_circumference", "curvature_from_area",
+    "curvature_from_circumference", "curvature_from_area", "GeodesicCircle",
+    "geodesic_circle_at", "shoot_geodesic_circle", "ShotGeodesicCircle",
     "total_gaussian_curvature", "total_geodesic_curvature", "Integral",
     "gaussian_curvature_from_metric", "christoffel_symbols", "laplace_beltrami", "metric_of", "MetricError",
 ]

@@ -241,13 +241,23 @@ def laplace_beltrami(f, E, F, G, u, v, *, at=None):
     ginv = sp.Matrix([[G, -F], [-F, E]]) / W
     Gam = christoffel_symbols(E, F, G, u, v)
     x = (u, v)
-    grad = [f.diff(x[k]) for k in range(2)]
-    out = sum(ginv[i, j] * (f.diff(x[i], x[j]) - sum(Gam[k][i, j] * grad[k] for k in range(2)))
-              for i in range(2) for j in range(2))
     if at is not None:
         try:
-            u0, v0 = (sp.sympify(c) for c in at)
+            pt = dict(zip(x, (sp.sympify(c) for c in at), strict=True))
         except (TypeError, ValueError, sp.SympifyError):
             raise MetricError(f"at must be a pair (u0, v0); got {at!r}") from None
-        return tidy(out.subs({u: u0, v: v0}, simultaneous=True))
+
+        def here(e):
+            return sp.sympify(e).subs(pt, simultaneous=True)
+    else:
+        def here(e):
+            return e
+    grad = [here(f.diff(x[k])) for k in range(2)]
+    hess = [[here(f.diff(x[i], x[j])) for j in range(2)] for i in range(2)]
+    ginv = ginv.applyfunc(here)
+    Gam = [m.applyfunc(here) for m in Gam]
+    out = sum(ginv[i, j] * (hess[i][j] - sum(Gam[k][i, j] * grad[k] for k in range(2)))
+              for i in range(2) for j in range(2))
+    if at is not None:
+        return tidy(out)
     return tidy(sp.cancel(sp.together(out)) if out.is_rational_function(u, v) else out)
