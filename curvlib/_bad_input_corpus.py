@@ -269,11 +269,12 @@ _SHAPES = {
     "misoriented_edges": _OTHER, "orientation_consistent": _OTHER, "oriented_faces": _OTHER,
     "boundary_edge_count": _OTHER, "boundary_vertices": _OTHER,
     "merge_vertices": _OTHER, "clean_mesh": _OTHER,   # cleaning: fewer vertices and faces than the input
+    "manifold": _OTHER,
 }
 
 #: Functions of the connectivity alone.
 _F_ONLY = {"edges", "boundary_loops", "misoriented_edges", "orientation_consistent", "oriented_faces",
-           "boundary_edge_count", "boundary_vertices"}
+           "boundary_edge_count", "boundary_vertices", "manifold"}
 
 #: Estimators whose per-vertex outputs are documented to be NaN where a vertex has no estimate.
 _NAN_WHERE_UNSUPPORTED = {"taubin_curvature", "rusinkiewicz_curvature", "quadric_curvature",

@@ -1,34 +1,52 @@
 """Turn common mesh objects into validated (V, F) arrays."""
 
 import os
+import warnings
 
 import numpy as np
 
-from ._polygons import fan_triangulate
-from .check_mesh import MeshError, check_mesh
+from ._polygons import drop_repeated_corners, triangulate_polygons
+from ._warnings import MeshWarning
+from .check_mesh import MeshError, _check_vertices, check_mesh
 
 __all__ = ["as_mesh"]
 
 
-def as_mesh(obj):
+def as_mesh(obj, *, merge=None):
     """``(V, F)`` arrays from a tuple, a trimesh/pyvista mesh, or a file path.
 
     Accepted:
 
     - a ``(V, F)`` pair: `F` may hold triangles, an (m, k) array of
-      k-gons, or a list of polygons of any sizes; polygons are
-      fan-triangulated (``[a, b, c, d] -> [a, b, c], [a, c, d]``), keeping
-      their orientation;
+      k-gons, or a list of polygons of any sizes;
     - an object with ``.vertices`` and ``.faces`` (``trimesh.Trimesh`` and
       similar);
     - a ``pyvista.PolyData`` (recognised by its type, so pyvista is never
-      imported here): its polygon cells are triangulated; vertices and lines
-      are ignored;
+      imported here): its polygon cells are used; vertices and lines are
+      ignored;
     - a path (str or os.PathLike): read with :func:`read_mesh`.
+
+    Polygons are triangulated keeping their orientation, as by
+    :func:`read_mesh`: convex ones as a fan from the first corner
+    (``[a, b, c, d] -> [a, b, c], [a, c, d]``), non-convex ones so that
+    every triangle's normal agrees with the polygon's.
+
+    Meshes from other libraries and files are cleaned as :func:`read_mesh`
+    cleans files: exactly coincident points are welded (PyVista splits
+    points at texture seams, so ``pyvista.read("textured.obj")`` has three
+    points per triangle, on which every curvature would be that of a
+    boundary) and faces that list a vertex twice are dropped with a
+    :class:`MeshWarning`. A ``(V, F)`` pair is your arrays: it is not
+    welded unless ``merge=True``, and a face repeating a vertex is rejected
+    by :func:`check_mesh` with its index (:func:`clean_mesh` drops such
+    faces).
 
     Parameters
     ----------
     obj : tuple, mesh object or path
+    merge : bool, optional
+        Weld exactly coincident vertices. Default: True for mesh objects and
+        paths, False for a ``(V, F)`` pair.
 
     Returns
     -------
@@ -42,6 +60,11 @@ def as_mesh(obj):
         If `obj` is none of the above, a polygon has fewer than 3 corners,
         or :func:`check_mesh` rejects the result.
 
+    Warns
+    -----
+    MeshWarning
+        When faces of a mesh object that repeat a vertex are dropped.
+
     Examples
     --------
     >>> import numpy as np, curvlib
@@ -49,31 +72,36 @@ def as_mesh(obj):
     >>> V2, F = curvlib.as_mesh((V, [[0, 1, 2, 3]]))      # a quad
     >>> F.tolist()
     [[0, 1, 2], [0, 2, 3]]
+    >>> V = np.array([[1., 0, 0], [.2, .2, 0], [0, 1, 0], [0, 0, 0]])  # a non-convex quad
+    >>> _, F = curvlib.as_mesh((V, [[0, 1, 2, 3]]))
+    >>> F.tolist()      # split at the reflex corner: both triangles keep the +z normal
+    [[1, 2, 3], [1, 3, 0]]
     """
     if isinstance(obj, (str, os.PathLike)):
         from .read_mesh import read_mesh
 
-        return read_mesh(obj)
+        return read_mesh(obj, merge=True if merge is None else merge)
     cls = type(obj)
     if cls.__module__.split(".")[0] == "pyvista" and any(c.__name__ == "PolyData" for c in cls.__mro__):
-        return _from_pyvista(obj)
+        return _from_pyvista(obj, True if merge is None else merge)
     if hasattr(obj, "vertices") and hasattr(obj, "faces"):
-        return _from_polygons(np.asarray(obj.vertices), obj.faces, type(obj).__name__)
+        return _from_polygons(np.asarray(obj.vertices), obj.faces, type(obj).__name__,
+                              clean=True, merge=True if merge is None else merge)
     if isinstance(obj, (tuple, list)) and len(obj) == 2:
-        return _from_polygons(obj[0], obj[1], "(V, F)")
+        return _from_polygons(obj[0], obj[1], "(V, F)", clean=False, merge=bool(merge))
     raise MeshError(f"cannot make a mesh from a {cls.__module__}.{cls.__qualname__}; "
                     "pass (V, F), a trimesh.Trimesh, a pyvista.PolyData or a file path")
 
 
-def _from_polygons(V, F, what):
+def _from_polygons(V, F, what, clean, merge):
+    """Polygons (an (m, k) array or a list of index sequences) to validated triangles."""
     try:
         arr = np.asarray(F)
     except ValueError:
         arr = None  # ragged: polygons of different sizes
-    if arr is not None and arr.dtype != object and arr.ndim == 2 and arr.shape[1] > 3 and np.issubdtype(arr.dtype, np.integer):
-        counts = np.full(len(arr), arr.shape[1])
-        F, _ = fan_triangulate(arr.ravel(), counts)
-    elif arr is None or arr.dtype == object:
+    if arr is not None and arr.dtype != object and arr.ndim == 2 and arr.shape[1] >= 3 and np.issubdtype(arr.dtype, np.integer):
+        flat, counts = arr.ravel(), np.full(len(arr), arr.shape[1])
+    elif arr is None or arr.dtype == object or (arr.ndim == 2 and arr.shape[1] > 3):
         polys = [np.asarray(p).ravel() for p in F]
         counts = np.array([len(p) for p in polys], dtype=np.int64)
         small = np.flatnonzero(counts < 3)
@@ -82,17 +110,59 @@ def _from_polygons(V, F, what):
         flat = np.concatenate(polys) if polys else np.zeros(0)
         if not np.issubdtype(flat.dtype, np.integer):
             raise MeshError(f"{what}: polygons must hold integer vertex indices; got dtype {flat.dtype}")
-        F, _ = fan_triangulate(flat, counts)
-    return check_mesh(V, F)
+    else:
+        return _clean_triangles(V, F, what, clean, merge) if (clean or merge) else check_mesh(V, F)
+    V = _check_vertices(V)
+    flat = np.asarray(flat, dtype=np.int64)
+    if len(flat) and (flat.min() < 0 or flat.max() >= len(V)):
+        return check_mesh(V, flat[:3 * (len(flat) // 3)].reshape(-1, 3) if len(flat) >= 3 else flat)  # its message
+    return _finish(V, flat, counts, what, clean, merge)
 
 
-def _from_pyvista(mesh):
+def _clean_triangles(V, F, what, clean, merge):
+    arr = np.asarray(F)
+    if arr.ndim != 2 or arr.shape[1] != 3 or not np.issubdtype(arr.dtype, np.integer) or arr.size == 0:
+        return check_mesh(V, F)   # its message
+    V = _check_vertices(V)
+    if arr.min() < 0 or arr.max() >= len(V):
+        return check_mesh(V, arr)
+    return _finish(V, arr.ravel().astype(np.int64), np.full(len(arr), 3), what, clean, merge)
+
+
+def _finish(V, flat, counts, what, clean, merge):
+    """Weld (`merge`), drop faces repeating a vertex with a warning (`clean`), triangulate, validate."""
+    if merge:
+        from .merge_vertices import _exact_groups, _renumber
+
+        vmap, keep = _renumber(_exact_groups(V)[0])
+        if len(keep) < len(V):
+            V, flat = V[keep], vmap[flat]
+    if clean:
+        flat, counts2, kept, shortened = drop_repeated_corners(flat, counts)
+        dropped = len(counts) - len(kept)
+        if dropped:
+            lost = np.ones(len(counts), bool)
+            lost[kept] = False
+            warnings.warn(f"{what}: dropped {dropped} face{'s' if dropped > 1 else ''} that list a vertex twice "
+                          f"(the first: face {int(np.flatnonzero(lost)[0])})", MeshWarning, stacklevel=4)
+        counts = counts2
+    T, _ = triangulate_polygons(V, flat, counts)
+    return check_mesh(V, T)
+
+
+def _from_pyvista(mesh, merge):
     if mesh.n_points == 0:
         raise MeshError("pyvista.PolyData: the mesh has no points")
-    if not mesh.is_all_triangles:
-        mesh = mesh.triangulate()
-    cells = np.asarray(mesh.faces)
-    if cells.size == 0:
+    faces = np.asarray(mesh.faces)
+    if faces.size == 0:
         raise MeshError("pyvista.PolyData: the mesh has no polygon cells (only points or lines?)")
-    F = cells.reshape(-1, 4)[:, 1:]
-    return check_mesh(np.asarray(mesh.points, dtype=np.float64), F)
+    if mesh.is_all_triangles:
+        flat, counts = faces.reshape(-1, 4)[:, 1:].ravel(), np.full(len(faces) // 4, 3)
+    else:  # mixed polygons: VTK's connectivity and offsets arrays (pyvista imports vtk already)
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+
+        polys = mesh.GetPolys()
+        flat = vtk_to_numpy(polys.GetConnectivityArray())
+        counts = np.diff(vtk_to_numpy(polys.GetOffsetsArray()))
+    return _finish(_check_vertices(np.asarray(mesh.points, dtype=np.float64)), np.asarray(flat, np.int64),
+                   np.asarray(counts, np.int64), "pyvista.PolyData", True, merge)

@@ -69,3 +69,56 @@ def test_errors():
         curvlib.as_mesh((SQUARE, [[0, 1, 2, 3], [1, 4]]))
     with pytest.raises(MeshError, match=r"F references vertex 9"):
         curvlib.as_mesh((SQUARE, [[0, 1, 9]]))
+
+
+def _textured_obj(path, s):
+    """An OBJ with one texture coordinate per face corner: VTK splits every point per face on reading."""
+    lines = [f"v {x!r} {y!r} {z!r}" for x, y, z in s.V.tolist()]
+    lines += [f"vt {u:.3f} {v:.3f}" for u, v in np.random.default_rng(0).random((3 * len(s.F), 2))]
+    lines += [f"f {a + 1}/{3 * k + 1} {b + 1}/{3 * k + 2} {c + 1}/{3 * k + 3}" for k, (a, b, c) in enumerate(s.F.tolist())]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def test_pyvista_points_split_at_texture_seams_are_welded(tmp_path):
+    pv = pytest.importorskip("pyvista")
+    s = curvlib.shapes.icosphere(2, radius=2.0)
+    _textured_obj(tmp_path / "t.obj", s)
+    mesh = pv.read(tmp_path / "t.obj")
+    assert mesh.n_points == 3 * len(s.F)            # what a user gets from pyvista: a triangle soup
+    V, F = curvlib.as_mesh(mesh)
+    assert len(V) == len(s.V) and len(F) == len(s.F)
+    c = curvlib.curvature(V, F, method="cotan")
+    np.testing.assert_allclose(c.H, 0.5, rtol=0.05)   # icosphere(2): cotan H within 5 % of 1/R (measured 2 %)
+    V2, F2 = curvlib.as_mesh(mesh, merge=False)
+    assert len(V2) == 3 * len(s.F)
+
+
+def test_trimesh_split_vertices_welded_and_repeats_dropped():
+    trimesh = pytest.importorskip("trimesh")
+    s = curvlib.shapes.icosphere(1)
+    soup = trimesh.Trimesh(s.V[s.F].reshape(-1, 3), np.arange(3 * len(s.F)).reshape(-1, 3), process=False)
+    V, F = curvlib.as_mesh(soup)
+    assert len(V) == len(s.V)
+    np.testing.assert_array_equal(V[F], s.V[s.F])
+    bad = trimesh.Trimesh(s.V, np.r_[s.F, [[1, 1, 2]]], process=False)
+    with pytest.warns(curvlib.MeshWarning, match=r"Trimesh: dropped 1 face that list a vertex twice \(the first: face 80\)"):
+        V, F = curvlib.as_mesh(bad)
+    np.testing.assert_array_equal(F, s.F)
+
+
+def test_arrays_are_not_welded_unless_asked():
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 0], [0, 1, 0], [-1, 0, 0]])
+    F = [[0, 1, 2], [3, 4, 5]]
+    assert len(curvlib.as_mesh((V, F))[0]) == 6
+    V2, F2 = curvlib.as_mesh((V, F), merge=True)
+    assert len(V2) == 4 and F2.tolist() == [[0, 1, 2], [0, 2, 3]]
+    with pytest.raises(MeshError, match=r"repeats a vertex, e\.g\. face 1"):
+        curvlib.as_mesh((V, [[0, 1, 2], [1, 1, 2]]))
+
+
+def test_pyvista_mixed_polygons_keep_orientation():
+    pv = pytest.importorskip("pyvista")
+    V = np.array([[1, 0, 0], [0.2, 0.2, 0], [0, 1, 0], [0, 0, 0.0], [1, 1, 0]])
+    mesh = pv.PolyData(V, faces=np.array([4, 0, 1, 2, 3, 3, 0, 4, 2]))
+    V2, F = curvlib.as_mesh(mesh)
+    assert len(F) == 3 and (curvlib.face_normals(V2, F)[:, 2] > 0).all()

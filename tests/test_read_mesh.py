@@ -320,3 +320,184 @@ def test_ply_header_without_index_list(tmp_path):
     (tmp_path / "n.ply").write_text("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                                     "property float z\nelement face 1\nproperty int flags\nend_header\n0 0 0\n1 0 0\n0 1 0\n7\n")
     _err(tmp_path / "n.ply", r"n\.ply: the PLY face element has no vertex index list")
+
+
+# ---- OBJ as real tools write it (issue 14, item 3) ---------------------------------------------
+
+def test_obj_trailing_comments_latin1_continuation_groups(tmp_path):
+    text = ("# caf\xe9 \xb5m (Latin-1 bytes in a comment)\nmtllib caf\xe9.mtl\no thing\ng part\nusemtl red\ns 1\n"
+            "v 0 0 0 # origin\nv 1 0 0\nv 1 1 0\nv 0 1 \\\n 0\nvt 0 0\nvt 1 0\nvt 1 1\nvn 0 0 1\n"
+            "f 1/1/1 2/2/1 3/3/1 # first\ns off\nf 1//1 3//1 \\\n  4//1\nf -4/-3 -3/-2 -2/-1\nl 1 2\n")
+    path = tmp_path / "real.obj"
+    path.write_bytes(text.encode("latin-1"))
+    with pytest.raises(UnicodeDecodeError):
+        path.read_bytes().decode("utf-8")   # the file is not UTF-8
+    V, F = curvlib.read_mesh(path)
+    np.testing.assert_array_equal(V, [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])
+    assert F.tolist() == [[0, 1, 2], [0, 2, 3], [0, 1, 2]]
+
+
+def test_obj_vertex_colours_and_w_ignored(tmp_path):
+    path = tmp_path / "c.obj"
+    path.write_text("v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0.5 0.5 0.5\nv 0 0 1 1.0\nf 1 2 3\nf 1 3 4\n")
+    V, F = curvlib.read_mesh(path)
+    np.testing.assert_array_equal(V, [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+
+
+def test_obj_errors_still_name_the_line(tmp_path):
+    (tmp_path / "b.obj").write_text("# c\nv 0 0 0 # ok\nv 1 0 0\nv 0 1 0\nf 1 2 3 # fine\nf 1 2 x # bad\n")
+    _err(tmp_path / "b.obj", r"b\.obj, line 6: cannot read the face indices '1 2 x'")
+    (tmp_path / "n.obj").write_text("v 0 0 0\nv 1 0 0\nf 1 2 -3\n")
+    _err(tmp_path / "n.obj", r"n\.obj, line 3: face refers to a vertex that does not exist \(the file has 2 vertices\)")
+
+
+# ---- STL quirks (issue 14, item 4) --------------------------------------------------------------
+
+def _stl_bytes(header=b"binary", count=None, pad=b""):
+    V, F = _tetra()
+    rec = np.zeros(len(F), dtype=np.dtype([("n", "<f4", 3), ("p", "<f4", (3, 3)), ("a", "<u2")]))
+    rec["p"] = V[F]
+    n = len(F) if count is None else count
+    return header.ljust(80, b" ") + np.uint32(n).tobytes() + rec.tobytes() + pad
+
+
+def test_stl_padding_and_zero_facet_count(tmp_path):
+    V, F = _tetra()
+    for name, raw in (("pad1", _stl_bytes(pad=b"\0")), ("pad2", _stl_bytes(pad=b"\0\0")),
+                      ("zero", _stl_bytes(count=0)), ("solidzero", _stl_bytes(header=b"solid x", count=0, pad=b"\0\0"))):
+        (tmp_path / f"{name}.stl").write_bytes(raw)
+        V2, F2 = curvlib.read_mesh(tmp_path / f"{name}.stl")
+        np.testing.assert_array_equal(V2[F2], V[F])
+
+
+def test_stl_binary_named_solid_with_wrong_size_says_so(tmp_path):
+    (tmp_path / "s.stl").write_bytes(_stl_bytes(header=b"solid exported", pad=b"\x81\x82\x83\xff"))
+    with pytest.raises(MeshError, match=r"s\.stl: binary STL of the wrong size \(its header starts with 'solid', but it is "
+                                        r"not ASCII text\): the header announces 4 facets \(284 bytes\) but the file has 288"):
+        curvlib.read_mesh(tmp_path / "s.stl")
+    (tmp_path / "e.stl").write_bytes(b"\0" * 84)
+    _err(tmp_path / "e.stl", r"e\.stl: binary STL with 0 facets: the file has no faces")
+
+
+# ---- faces that repeat a vertex: one rule in every reader (issue 14, item 5) -------------------
+
+_REPEAT_FILES = {
+    "obj": "v 1 1 1\nv 1 -1 -1\nv -1 1 -1\nv -1 -1 1\nf 1 2 3\nf 1 4 2\nf 2 2 3\nf 1 3 4\nf 2 4 3\nf 4 4 4\n",
+    "off": "OFF\n4 6 0\n1 1 1\n1 -1 -1\n-1 1 -1\n-1 -1 1\n3 0 1 2\n3 0 3 1\n3 1 1 2\n3 0 2 3\n3 1 3 2\n3 3 3 3\n",
+    "ply": ("ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+            "element face 6\nproperty list uchar int vertex_indices\nend_header\n1 1 1\n1 -1 -1\n-1 1 -1\n-1 -1 1\n"
+            "3 0 1 2\n3 0 3 1\n3 1 1 2\n3 0 2 3\n3 1 3 2\n3 3 3 3\n"),
+}
+
+
+@pytest.mark.parametrize("ext", sorted(_REPEAT_FILES))
+def test_every_reader_drops_faces_repeating_a_vertex_with_a_warning(tmp_path, ext):
+    path = tmp_path / f"r.{ext}"
+    path.write_text(_REPEAT_FILES[ext])
+    with pytest.warns(curvlib.MeshWarning, match=r"r\.%s: dropped 2 faces that list a vertex twice \(the first: face 2, "
+                                                 r"line \d+\)" % ext):
+        V, F, info = curvlib.read_mesh(path, return_info=True)
+    np.testing.assert_array_equal(F, _tetra()[1])
+    assert info.dropped_faces == 2 and info.file_faces == 6
+
+
+def test_binary_ply_and_stl_follow_the_same_rule(tmp_path):
+    V, F = _tetra()
+    Fr = np.r_[F[:2], [[1, 1, 2]], F[2:]]
+    curvlib.write_mesh(tmp_path / "ok.ply", V, F)
+    raw = (tmp_path / "ok.ply").read_bytes().replace(b"element face 4", b"element face 5")
+    rec = np.zeros(1, np.dtype([("c", "u1"), ("i", "<i4", (3,))]))
+    rec["c"], rec["i"] = 3, [[1, 1, 2]]
+    split = len(raw) - 13 * 2
+    (tmp_path / "r.ply").write_bytes(raw[:split] + rec.tobytes() + raw[split:])
+    with pytest.warns(curvlib.MeshWarning, match=r"r\.ply: dropped 1 face that list a vertex twice \(the first: face 2\)"):
+        _, F2 = curvlib.read_mesh(tmp_path / "r.ply")
+    np.testing.assert_array_equal(F2, F)
+    P = V[Fr].astype(np.float32)
+    rec = np.zeros(5, dtype=np.dtype([("n", "<f4", 3), ("p", "<f4", (3, 3)), ("a", "<u2")]))
+    rec["p"] = P
+    (tmp_path / "r.stl").write_bytes(b" " * 80 + np.uint32(5).tobytes() + rec.tobytes())
+    with pytest.warns(curvlib.MeshWarning, match=r"r\.stl: dropped 1 facet with two corners at the same point \(the first: facet 2\)"):
+        _, F3 = curvlib.read_mesh(tmp_path / "r.stl")
+    assert len(F3) == 4
+
+
+def test_polygon_with_a_doubled_corner_loses_the_corner_not_the_face(tmp_path):
+    path = tmp_path / "q.obj"
+    path.write_text("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 2 3\nf 1 3 4 1\n")
+    with pytest.warns(curvlib.MeshWarning, match=r"removed a repeated corner from 2 polygon\(s\) \(the first: face 0, line 5\)"):
+        _, F = curvlib.read_mesh(path)
+    assert F.tolist() == [[0, 1, 2], [0, 2, 3]]
+
+
+def test_welding_makes_repeats_and_merge_false_keeps_them_apart(tmp_path):
+    path = tmp_path / "w.obj"
+    path.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 0\nf 1 2 3\nf 1 3 4\n")   # vertices 1 and 4 coincide
+    with pytest.warns(curvlib.MeshWarning, match=r"1 of them only after welding exactly coincident vertices"):
+        V, F = curvlib.read_mesh(path)
+    assert len(V) == 3 and F.tolist() == [[0, 1, 2]]
+    V, F, info = curvlib.read_mesh(path, merge=False, return_info=True)
+    assert len(V) == 4 and F.tolist() == [[0, 1, 2], [0, 2, 3]] and info.merged_vertices == 0
+
+
+def test_check_mesh_still_rejects_arrays_with_the_face_index():
+    V, F = _tetra()
+    with pytest.raises(MeshError, match=r"1 face repeats a vertex, e\.g\. face 4: \[1, 1, 2\]"):
+        curvlib.check_mesh(V, np.r_[F, [[1, 1, 2]]])
+
+
+# ---- polygons keep their orientation (issue 14, item 6) ----------------------------------------
+
+def _polygon_checks(V, poly, F):
+    P = V[poly]
+    normal = np.cross(P, np.roll(P, -1, axis=0)).sum(axis=0) / 2          # area vector of the polygon
+    n = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]) / 2
+    assert (n @ normal > 0).all(), "a triangle is flipped"
+    np.testing.assert_allclose(n.sum(axis=0), normal, atol=1e-12)       # planar: areas add up exactly
+    assert curvlib.orientation_consistent(F)
+
+
+def _star(k, inner=0.4):
+    t = 2 * np.pi * np.arange(2 * k) / (2 * k)
+    r = np.where(np.arange(2 * k) % 2, inner, 1.0)
+    return np.c_[r * np.cos(t), r * np.sin(t), np.zeros(2 * k)]
+
+
+@pytest.mark.parametrize("name", ["reported quad", "arrow quad", "L hexagon", "star 5", "comb", "tilted star"])
+def test_non_convex_polygons_keep_orientation(tmp_path, name):
+    if name == "reported quad":
+        V = np.array([[1, 0, 0], [0.2, 0.2, 0], [0, 1, 0], [0, 0, 0.0]])
+    elif name == "arrow quad":
+        V = np.array([[0, 0, 0], [2, 1, 0], [0, 2, 0], [0.5, 1, 0.0]])
+    elif name == "L hexagon":
+        V = np.array([[0, 0, 0], [2, 0, 0], [2, 1, 0], [1, 1, 0], [1, 2, 0], [0, 2, 0.0]])
+    elif name == "star 5":
+        V = _star(5)
+    elif name == "comb":
+        V = np.array([[0, 0, 0], [5, 0, 0], [5, 3, 0], [4, 3, 0], [4, 1, 0], [3, 1, 0], [3, 3, 0], [2, 3, 0], [2, 1, 0],
+                      [1, 1, 0], [1, 3, 0], [0, 3, 0.0]])
+    else:
+        R = np.linalg.qr(np.random.default_rng(3).normal(size=(3, 3)))[0]
+        V = _star(7) @ R.T + [3.0, -1, 2]
+    poly = np.arange(len(V))
+    path = tmp_path / "p.obj"
+    path.write_text("".join(f"v {x!r} {y!r} {z!r}\n" for x, y, z in V.tolist()) + "f " + " ".join(str(i + 1) for i in poly) + "\n")
+    _, F = curvlib.read_mesh(path)
+    assert len(F) == len(V) - 2
+    _polygon_checks(V, poly, F)
+    for rolled in range(len(V)):   # every starting corner
+        _, F = curvlib.as_mesh((V, [np.roll(poly, rolled)]))
+        _polygon_checks(V, poly, F)
+
+
+def test_command_line_reports_dropped_faces_in_one_line(tmp_path):
+    import subprocess
+    import sys
+
+    path = tmp_path / "r.obj"
+    path.write_text(_REPEAT_FILES["obj"])
+    r = subprocess.run([sys.executable, "-m", "curvlib", str(path), "--method", "cotan"], capture_output=True, text=True,
+                       timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert "python -m curvlib: warning: " in r.stderr and "dropped 2 faces that list a vertex twice" in r.stderr
+    assert "Traceback" not in r.stderr and "4 vertices, 4 faces" in r.stdout
