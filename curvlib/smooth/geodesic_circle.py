@@ -9,7 +9,11 @@ about a point of Gaussian curvature K,
 In geodesic polar coordinates ``(r, theta)`` the metric is
 ``dr^2 + G(r, theta) dtheta^2`` and ``sqrt(G)`` solves the Jacobi equation
 ``(sqrt G)'' + K sqrt(G) = 0`` with ``sqrt(G)(0) = 0``, ``(sqrt G)'(0) = 1``;
-:func:`jacobi_series` solves it as a power series.
+:func:`jacobi_series` solves it as a power series along one geodesic.
+:func:`geodesic_circle_series` turns that into C and A when K depends on
+the distance from the centre only (a rotationally symmetric surface about
+its pole); about a general point of a general surface use
+:func:`~curvlib.smooth.geodesic_circle_at`, which follows every direction.
 """
 
 from typing import NamedTuple
@@ -84,8 +88,12 @@ def jacobi_series(K, r, order=6):
     Parameters
     ----------
     K : sympy expression
-        Gaussian curvature along the radial geodesic: a constant (symbol) or
-        an expression in `r` (it is expanded as a Taylor series in r).
+        Gaussian curvature along one radial geodesic, as a function of the
+        arc length `r` from the centre: a constant (symbol) or an
+        expression in `r` (it is expanded as a Taylor series in r). The
+        result is ``sqrt(G)`` along that geodesic only; on a surface
+        without rotational symmetry it differs from one direction to the
+        next (see :func:`geodesic_circle_series`).
     r : sympy Symbol
     order : int, optional
         The result is exact up to, not including, ``r**order``.
@@ -117,13 +125,45 @@ def jacobi_series(K, r, order=6):
 
 
 def geodesic_circle_series(K, r, order=6):
-    """``C(r) = 2 pi sqrt(G)`` and ``A(r) = integral of C`` from :func:`jacobi_series`.
+    """``C(r)`` and ``A(r)`` when K depends only on the distance r from the centre (rotational symmetry).
 
-    For constant K this is ``C = 2 pi r - pi K r^3 / 3 + ...``,
-    ``A = pi r^2 - pi K r^4 / 12 + ...`` (Bertrand–Diquet–Puiseux). A
-    K that depends on r models a rotationally symmetric surface about its
-    pole; for a general point average K over the directions (only ``K(0)``
-    enters the terms that (5.9) and (5.10) use).
+    ``C(r) = 2 pi sqrt(G)(r)`` with ``sqrt(G)`` from :func:`jacobi_series`
+    and ``A(r) = integral of C`` from 0 to r. This is exact only when
+    ``sqrt(G)`` is the same in every direction, i.e. when K is a function
+    of the geodesic distance from the centre alone: a surface of
+    constant curvature, or a surface of revolution about its pole. For
+    constant K it gives ``C = 2 pi r - pi K r^3 / 3 + ...``,
+    ``A = pi r^2 - pi K r^4 / 12 + ...`` (Bertrand–Diquet–Puiseux).
+
+    Scope. On a smooth rotationally symmetric surface K is an *even*
+    function of r (``K0 + K2 r^2 + ...``: a radial function is smooth at
+    the pole only if it is even). An odd term ``K1 r`` has no smooth
+    surface behind it, and it produces an ``r^4`` term ``-pi K1 r^4 / 6`` in
+    C. In particular K sampled along one geodesic from a point of a
+    general surface is *not* a valid input: there the linear part of K
+    averages out over the directions and the r^4 coefficient of C is
+    zero. For a general point of a general surface use
+    :func:`~curvlib.smooth.geodesic_circle_at`. Only ``K(0)`` enters the
+    limits (5.9) and (5.10), so they come out right either way.
+
+    Parameters
+    ----------
+    K : sympy expression
+        Constant, or an expression in `r`: the curvature at geodesic
+        distance r from the centre, the same in every direction.
+    r : sympy Symbol
+    order : int, optional
+        C is exact up to, not including, ``r**order`` (as :func:`jacobi_series`).
+
+    Returns
+    -------
+    GeodesicCircle
+        ``(C, A)``, polynomials in `r`.
+
+    Raises
+    ------
+    MeshError
+        If `order` is not an integer >= 2.
 
     Examples
     --------
@@ -132,6 +172,14 @@ def geodesic_circle_series(K, r, order=6):
     >>> r, K = sp.symbols("r K")
     >>> geodesic_circle_series(K, r, 4)
     GeodesicCircle(C=-pi*K*r**3/3 + 2*pi*r, A=-pi*K*r**4/12 + pi*r**2)
+
+    A radial curvature ``K = 1 + K2 r^2`` (a surface of revolution about its
+    pole); ``Delta K = 4 K2`` there, and the r^5 term is the
+    ``pi K^2 / 60 - pi Delta K / 40`` of :func:`~curvlib.smooth.geodesic_circle_at`:
+
+    >>> K2 = sp.Symbol("K2")
+    >>> geodesic_circle_series(1 + K2 * r**2, r, 6).C
+    -pi*K2*r**5/10 + pi*r**5/60 - pi*r**3/3 + 2*pi*r
     """
     g = jacobi_series(K, r, order)
     rr = sp.Dummy("rr")
