@@ -61,7 +61,7 @@ from .quadric_curvature import quadric_curvature
 from .normal_cycle_curvature import normal_cycle_curvature
 from .corrected_curvature import corrected_curvature
 from .jet_curvature import jet_curvature
-from .curvature import METHODS, Curvature, curvature
+from .curvature import AREA_KINDS, METHODS, Curvature, curvature
 
 # mean curvature flow (§5.5.1)
 from .mean_curvature_flow import FLOW_NORMALIZATIONS, FLOW_SCHEMES, MeanCurvatureFlow, mean_curvature_flow
@@ -84,7 +84,7 @@ __all__ = [
     "PrincipalCurvatures", "principal_curvatures_from_hk", "MESH_FORMATS", "read_mesh", "write_mesh", "as_mesh",
     "ReadInfo", "MergedVertices", "merge_vertices", "CleanMesh", "clean_mesh",
     "FaceSecondFundamentalForms", "face_second_fundamental_forms", "taubin_curvature", "rusinkiewicz_curvature",
-    "quadric_curvature", "normal_cycle_curvature", "corrected_curvature", "jet_curvature", "METHODS", "Curvature", "curvature",
+    "quadric_curvature", "normal_cycle_curvature", "corrected_curvature", "jet_curvature", "AREA_KINDS", "METHODS", "Curvature", "curvature",
     "FLOW_SCHEMES", "FLOW_NORMALIZATIONS", "MeanCurvatureFlow", "mean_curvature_flow",
     "heat_geodesic_distance",
 ]

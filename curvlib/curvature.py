@@ -7,9 +7,10 @@ from .check_mesh import MeshError, check_mesh
 from ._cotan_kh import cotan_kh
 from .gaussian_curvature import gaussian_curvature
 from .mean_curvature import mean_curvature
+from ._areas import AREA_KINDS, check_area
 from .vertex_areas import VERTEX_AREA_KINDS
 
-__all__ = ["curvature", "Curvature", "METHODS"]
+__all__ = ["curvature", "Curvature", "METHODS", "AREA_KINDS"]
 
 #: Every method :func:`curvature` knows, cheapest first.
 METHODS = ("cotan", "dihedral", "taubin", "rusinkiewicz", "quadric", "normal_cycle", "corrected", "jet")
@@ -18,6 +19,7 @@ METHODS = ("cotan", "dihedral", "taubin", "rusinkiewicz", "quadric", "normal_cyc
 def _from_hk(V, F, method, area="mixed"):
     from .principal_curvatures_from_hk import principal_curvatures_from_hk
 
+    area = check_area(area)
     if area in VERTEX_AREA_KINDS and len(F):
         # the same values as the two public calls below, in one fused pass over the
         # faces (V, F already checked by curvature())
@@ -75,8 +77,7 @@ def curvature(V, F=None, method="rusinkiewicz", **options):
     ``"dihedral"``          as "cotan" with the edge (dihedral) H    ``area`` ("mixed")
     ``"taubin"``            Taubin 1995 (§5.7.1)                     none
     ``"rusinkiewicz"``      Rusinkiewicz 2004 (§5.7.1), default      ``normals`` (Max), ``area``
-                                                                     ("mixed", "voronoi",
-                                                                     "barycentric")
+                                                                     ("mixed")
     ``"quadric"``           height-function fit over k-rings         ``rings`` (2), ``normals``
                                                                      (angle-weighted)
     ``"normal_cycle"``      Cohen-Steiner & Morvan 2003 tensor       ``rings`` (2)
@@ -97,7 +98,13 @@ def curvature(V, F=None, method="rusinkiewicz", **options):
     ``2 pi chi`` exactly) and derive ``kmin, kmax = H -/+ sqrt(H^2 - K)``,
     so ``K = kmin kmax`` wherever ``H^2 >= K``; where the two estimates give
     ``H^2 < K`` (near umbilics, e.g. on a sphere) the root is clamped to 0,
-    ``kmin = kmax = H`` and ``kmin kmax = H^2 < K``. See each estimator's
+    ``kmin = kmax = H`` and ``kmin kmax = H^2 < K``.
+
+    ``area`` takes the same values wherever it is an option
+    (:data:`AREA_KINDS`: "mixed", "barycentric", "circumcentric",
+    "voronoi"; aliases such as "meyer" are mapped): the dual cell that
+    divides the integrated K and H ("cotan", "dihedral"), or the corner
+    areas that weight the face tensors ("rusinkiewicz"). See each estimator's
     docstring for boundary behaviour; in short, boundary vertices get a
     one-sided estimate (0 for K with "cotan" / "dihedral", as
     :func:`gaussian_curvature`).

@@ -6,7 +6,8 @@ from ._corners import corners
 from .angle_defect import _defect
 from .check_mesh import check_mesh
 from .internal_angles import _internal_angles
-from .vertex_areas import VERTEX_AREA_KINDS, _referenced_with_area, _vertex_areas, vertex_areas
+from ._areas import check_area, dual_areas
+from .vertex_areas import _referenced_with_area
 
 __all__ = ["gaussian_curvature"]
 
@@ -31,8 +32,9 @@ def gaussian_curvature(V, F, *, integrated=False, area="mixed"):
         Triangles.
     integrated : bool, optional
         Return the integrated value (angle defect) instead of the pointwise one.
-    area : {"mixed", "barycentric", "circumcentric"}, optional
-        Dual cell for the pointwise value; see :func:`vertex_areas`.
+    area : {"mixed", "barycentric", "circumcentric", "voronoi"}, optional
+        Dual cell for the pointwise value (:data:`AREA_KINDS`, as every
+        curvature function; see :func:`mean_curvature`).
 
     Returns
     -------
@@ -62,8 +64,8 @@ def gaussian_curvature(V, F, *, integrated=False, area="mixed"):
     True
     """
     V, F = check_mesh(V, F)
-    if not integrated and area not in VERTEX_AREA_KINDS:
-        vertex_areas(V[:0], F[:0], kind=area)  # raises the usual message
+    if not integrated:
+        area = check_area(area)
     return _gaussian_curvature(V, F, integrated, area, corners(V, F))
 
 
@@ -76,7 +78,7 @@ def _gaussian_curvature(V, F, integrated, area, c, counts=None):
     defect = _defect(_internal_angles(c).T, F, len(V), boundary)
     if integrated:
         return defect
-    A = _vertex_areas(c, F, len(V), area)
+    A = dual_areas(V, F, c, len(V), area)
     referenced = _referenced_with_area(F, A, area)
     K = np.zeros(len(V))
     K[referenced] = defect[referenced] / A[referenced]

@@ -8,7 +8,8 @@ from ._dihedral_h import dihedral_hint
 from .cotan_laplacian import _area_gradient, _corner_cotangents
 from .edges import _edge_counts
 from .orientation_consistent import misoriented_edges
-from .vertex_areas import VERTEX_AREA_KINDS, _referenced_with_area, _vertex_areas, vertex_areas
+from ._areas import check_area, dual_areas
+from .vertex_areas import _referenced_with_area
 from .vertex_normals import _vertex_normals
 
 __all__ = ["mean_curvature", "MEAN_CURVATURE_METHODS"]
@@ -60,8 +61,11 @@ def mean_curvature(V, F, *, method="cotan", integrated=False, area="mixed"):
     integrated : bool, optional
         Return the integral of H over each vertex's dual cell (units of
         length) instead of the pointwise value (1/length).
-    area : {"mixed", "barycentric", "circumcentric"}, optional
-        The dual cell for the pointwise value (:func:`vertex_areas`).
+    area : {"mixed", "barycentric", "circumcentric", "voronoi"}, optional
+        The dual cell for the pointwise value (:data:`AREA_KINDS`, the
+        vocabulary of every curvature function; the first three as
+        :func:`vertex_areas`, ``"voronoi"`` the Voronoi regions clipped to
+        the triangles, as trimesh2).
 
     Returns
     -------
@@ -102,8 +106,8 @@ def mean_curvature(V, F, *, method="cotan", integrated=False, area="mixed"):
     if method not in MEAN_CURVATURE_METHODS:
         raise MeshError(f"unknown mean curvature method {method!r}; choose one of {', '.join(MEAN_CURVATURE_METHODS)}")
     V, F = check_mesh(V, F)
-    if not integrated and area not in VERTEX_AREA_KINDS:
-        vertex_areas(V[:0], F[:0], kind=area)  # raises the usual message
+    if not integrated:
+        area = check_area(area)
     return _mean_curvature(V, F, method, integrated, area, corners(V, F), _edge_counts(F))
 
 
@@ -132,7 +136,7 @@ def _mean_curvature(V, F, method, integrated, area, c, counts):
         Hint = dihedral_hint(np.ascontiguousarray(V.T), np.ascontiguousarray(F.T), n)
     if integrated:
         return Hint
-    A = _vertex_areas(c, F, n, area)
+    A = dual_areas(V, F, c, n, area)
     referenced = _referenced_with_area(F, A, area, "mean curvature")
     H = np.zeros(n)
     H[referenced] = Hint[referenced] / A[referenced]

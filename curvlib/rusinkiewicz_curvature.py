@@ -5,11 +5,11 @@ import numpy as np
 from ._degenerate import degenerate_faces
 from ._rusink_core import _dot, max_normals, rusinkiewicz_tensors
 from ._tensor_frames import _tangent_frames_cm, check_normals, principal_from_tensor, result
-from .check_mesh import MeshError, check_mesh
+from ._areas import check_area, corner_area_array
+from .check_mesh import check_mesh
 
 __all__ = ["rusinkiewicz_curvature"]
 
-_AREAS = ("mixed", "voronoi", "barycentric")
 
 
 def _voronoi_corner_areas(V, F):
@@ -71,11 +71,13 @@ def rusinkiewicz_curvature(V, F, *, normals=None, area="mixed", _typeset=False):
         Triangles, consistently oriented.
     normals : (n, 3) float array, optional
         Vertex normals to use instead of Max's (e.g. exact ones).
-    area : {"mixed", "voronoi", "barycentric"}, optional
-        Corner areas for the weights: ``"mixed"`` (default, Meyer et al.,
-        :func:`corner_areas`), ``"voronoi"`` (trimesh2's Voronoi regions
-        clipped to the triangle, which differ from Meyer's on obtuse
-        triangles), ``"barycentric"``.
+    area : {"mixed", "barycentric", "circumcentric", "voronoi"}, optional
+        Corner areas for the weights (:data:`AREA_KINDS`, the vocabulary of
+        every curvature function): ``"mixed"`` (default, Meyer et al.,
+        :func:`corner_areas`), ``"barycentric"``, ``"circumcentric"``
+        (negative beside obtuse angles), ``"voronoi"`` (trimesh2's Voronoi
+        regions clipped to the triangle, which differ from Meyer's on
+        obtuse triangles).
     _typeset : bool, optional
         Private, for the errata page: use the typeset (wrong) equations of
         the chapter (errata 5).
@@ -111,16 +113,18 @@ def rusinkiewicz_curvature(V, F, *, normals=None, area="mixed", _typeset=False):
     >>> print(np.round([t.kmin.mean(), t.kmax.mean()], 3))
     [0.175 0.325]
     """
-    if area not in _AREAS:
-        raise MeshError(f"unknown corner area {area!r}; choose one of {', '.join(_AREAS)}")
+    area = check_area(area)
     V, F = check_mesh(V, F)
     n = len(V)
     # blocked per-face kernels on the transposed (coordinate-major) arrays, see _rusink_core
     VT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(F.T)
     NT = max_normals(VT, FT, n) if normals is None else np.ascontiguousarray(check_normals(normals, n).T)
     T1T, T2T = _tangent_frames_cm(NT)
-    Cvor = _voronoi_corner_areas(V, F) if area == "voronoi" else None
-    ka, kb, kc, A = rusinkiewicz_tensors(VT, FT, NT, T1T, T2T, area, Cvor, typeset=_typeset)
+    if area in ("voronoi", "circumcentric"):   # a precomputed (m, 3) corner-area array
+        Cvor = corner_area_array(V, F, area)
+        ka, kb, kc, A = rusinkiewicz_tensors(VT, FT, NT, T1T, T2T, "voronoi", Cvor, typeset=_typeset)
+    else:
+        ka, kb, kc, A = rusinkiewicz_tensors(VT, FT, NT, T1T, T2T, area, None, typeset=_typeset)
     valid = (A > 0) & (np.sqrt(_dot(NT, NT)) > 0.5)
     sA = np.where(valid, A, 1.0)
     kmin, kmax, dmin, dmax = principal_from_tensor(ka / sA, kb / sA, kc / sA, T1T.T, T2T.T)

@@ -140,7 +140,9 @@ def _referenced_with_area(F, A, kind, what="curvature"):
     if zero.any():
         raise MeshError(
             f"vertices {_some(np.flatnonzero(zero))} have a {kind} dual cell of area <= 0, "
-            f"so their pointwise {what} is undefined (use integrated=True, or area='mixed')"
+            f"so their pointwise {what} is undefined ("
+            + ("all their faces are degenerate: drop those faces, e.g. with curvlib.clean_mesh, or use "
+               "integrated=True)" if kind == "mixed" else "use integrated=True, or the default area='mixed')")
         )
     return referenced
 

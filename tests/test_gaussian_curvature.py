@@ -109,7 +109,7 @@ def test_zero_area_dual_cell_error_but_integrated_works():
     # vertex 3 lies on the edge 0-1 and is used only by the flat face [0, 1, 3]
     V = np.array([[0.0, 0, 0], [2, 0, 0], [0, 1, 0], [1, 0, 0]])
     F = [[0, 1, 2], [0, 1, 3]]
-    with pytest.raises(MeshError, match=r"vertices 3 have a mixed dual cell of area <= 0, so their pointwise curvature is undefined \(use integrated=True"):
+    with pytest.raises(MeshError, match=r"vertices 3 have a mixed dual cell of area <= 0, so their pointwise curvature is undefined \(all their faces are degenerate: .*or use integrated=True\)"):
         curvlib.gaussian_curvature(V, F)
     assert np.isfinite(curvlib.gaussian_curvature(V, F, integrated=True)).all()
 
@@ -122,5 +122,5 @@ def test_negative_circumcentric_cell_error():
 
 
 def test_unknown_area_kind_error():
-    with pytest.raises(MeshError, match=r"unknown vertex area kind 'voronoi'"):
-        curvlib.gaussian_curvature(np.eye(3), [[0, 1, 2]], area="voronoi")
+    with pytest.raises(MeshError, match=r"unknown area 'cell'; choose one of mixed, barycentric, circumcentric, voronoi"):
+        curvlib.gaussian_curvature(np.eye(3), [[0, 1, 2]], area="cell")

@@ -68,7 +68,7 @@ def test_exact_normals_option():
 
 def test_errors():
     s = curvlib.shapes.icosphere(1)
-    with pytest.raises(curvlib.MeshError, match="unknown corner area 'cell'; choose one of mixed, voronoi, barycentric"):
+    with pytest.raises(curvlib.MeshError, match="unknown area 'cell'; choose one of mixed, barycentric, circumcentric, voronoi"):
         curvlib.rusinkiewicz_curvature(s.V, s.F, area="cell")
     with pytest.raises(curvlib.MeshError, match=r"normals must have shape \(42, 3\)"):
         curvlib.rusinkiewicz_curvature(s.V, s.F, normals=s.N[:3])
