@@ -27,7 +27,7 @@ _OUT_FORMATS = (".ply", ".vtp", ".npz", ".csv")
 def _parser():
     from . import __version__
     from .curvature import METHODS
-    from .vertex_areas import VERTEX_AREA_KINDS
+    from ._areas import AREA_KINDS
     from .vertex_normals import VERTEX_NORMAL_WEIGHTINGS
 
     p = argparse.ArgumentParser(prog="python -m curvlib", description="Per-vertex curvature of triangle meshes "
@@ -36,9 +36,7 @@ def _parser():
     p.add_argument("--method", default="rusinkiewicz", choices=METHODS, help="estimator (default: rusinkiewicz)")
     p.add_argument("--rings", type=int, help="neighbourhood size in rings (quadric, normal_cycle, corrected, jet)")
     p.add_argument("--degree", type=int, help="jet degree, 2 to 4 (jet)")
-    p.add_argument("--area", choices=VERTEX_AREA_KINDS + ("voronoi",),
-                   help="vertex or corner areas (cotan, dihedral: mixed, barycentric, circumcentric; "
-                        "rusinkiewicz: mixed, barycentric, voronoi)")
+    p.add_argument("--area", choices=AREA_KINDS, help="dual cells (cotan, dihedral) or corner areas (rusinkiewicz)")
     p.add_argument("--normals", choices=VERTEX_NORMAL_WEIGHTINGS,
                    help="vertex normal weighting passed as normals= (rusinkiewicz, quadric, corrected, jet)")
     p.add_argument("-o", "--output", help="write the results: a .ply, .vtp, .npz or .csv file (with several meshes: "

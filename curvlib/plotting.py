@@ -29,7 +29,7 @@ import pyvista as pv  # noqa: E402
 
 from .check_mesh import MeshError, check_mesh  # noqa: E402
 
-__all__ = ["to_pyvista", "curvature_figure", "interactive_view", "InteractiveView", "views_dir"]
+__all__ = ["to_pyvista", "curvature_figure", "interactive_view", "InteractiveView", "views_dir", "in_book_build"]
 
 pv.OFF_SCREEN = True
 if "PYVISTA_JUPYTER_BACKEND" not in os.environ:
@@ -70,12 +70,31 @@ def to_pyvista(V, F, **point_arrays):
     return mesh
 
 
-def curvature_figure(V, F, values, *, name="K", cmap="RdBu_r", clim=None, symmetric=True,
+def _default_clim(values, symmetric, robust):
+    """Colour limits from the finite values: robust percentiles (2nd-98th; symmetric: the 98th of |v|),
+    so that a few spikes (sharp edges, slivers of a real mesh) do not wash out the rest; or the extremes."""
+    finite = values[np.isfinite(values)]
+    if finite.size == 0:
+        return (-1.0, 1.0)
+    lo_q, hi_q = (2.0, 98.0) if robust else (0.0, 100.0)
+    if symmetric:
+        m = float(np.percentile(np.abs(finite), hi_q)) or float(np.abs(finite).max()) or 1.0
+        return (-m, m)
+    lo, hi = (float(x) for x in np.percentile(finite, [lo_q, hi_q]))
+    if hi <= lo:
+        lo, hi = float(finite.min()), float(finite.max())
+    return (lo, hi) if hi > lo else (lo - 1.0, hi + 1.0)
+
+
+def curvature_figure(V, F, values, *, name="K", cmap="RdBu_r", clim=None, symmetric=True, robust=True,
                      window_size=(720, 480), camera=None, show_edges=False, zoom=1.0):
     """An off-screen plotter showing a per-vertex scalar on the mesh.
 
-    Signed curvature uses a diverging colour map centred at 0 (``symmetric``:
-    the colour limits are ``+-max|values|`` unless `clim` is given).
+    Signed curvature uses a diverging colour map centred at 0. Unless `clim`
+    is given, the colour limits are robust: ``+-`` the 98th percentile of
+    ``|values|`` (``symmetric``), or the 2nd and 98th percentiles, so that the
+    few spikes of a real mesh do not wash out the colours; values beyond
+    them take the end colours. ``robust=False`` uses the extremes instead.
 
     Parameters
     ----------
@@ -90,6 +109,8 @@ def curvature_figure(V, F, values, *, name="K", cmap="RdBu_r", clim=None, symmet
         Colour limits.
     symmetric : bool
         Centre the colour limits at 0 when `clim` is not given.
+    robust : bool
+        Default colour limits from percentiles (True) or the extremes.
     window_size : (int, int)
         Pixels.
     camera : str or list, optional
@@ -107,11 +128,7 @@ def curvature_figure(V, F, values, *, name="K", cmap="RdBu_r", clim=None, symmet
     mesh = to_pyvista(V, F, **{name: values})
     values = np.asarray(values, dtype=float)
     if clim is None:
-        if symmetric:
-            m = float(np.nanmax(np.abs(values))) or 1.0
-            clim = (-m, m)
-        else:
-            clim = (float(np.nanmin(values)), float(np.nanmax(values)))
+        clim = _default_clim(values, symmetric, robust)
     p = pv.Plotter(off_screen=True, window_size=list(window_size))
     p.set_background("white")
     p.add_mesh(mesh, scalars=name, cmap=cmap, clim=clim, smooth_shading=True, show_edges=show_edges,
@@ -142,31 +159,56 @@ def views_dir():
     return here / "views"
 
 
+def in_book_build():
+    """True while the book's own build executes the page (``$CURVLIB_BOOK_BUILD`` is ``1``).
+
+    The book's Sphinx extension (book/_ext/curvlib_book.py) sets the variable
+    in the build process, and the kernels that execute the pages inherit it.
+    A ``_config.yml`` in a parent folder is not enough: the notebooks that
+    ``make notebooks`` writes under ``_build/notebooks/`` sit inside the
+    checkout too, but no book page links to their views.
+    """
+    return os.environ.get("CURVLIB_BOOK_BUILD") == "1"
+
+
 class InteractiveView:
-    """A viewer page written to disk, displayed as a lazily loaded ``<iframe>``.
+    """A self-contained viewer page, displayed in a lazily loaded ``<iframe>``.
+
+    In the book's build the page is a file under :func:`views_dir` and the
+    iframe points at it (`src`); anywhere else (JupyterLab, Colab, a notebook
+    copied out of the repository) the page is embedded in the iframe's
+    ``srcdoc``, so the view shows with no file beside the notebook.
 
     Attributes
     ----------
-    path : pathlib.Path
-        The self-contained HTML file.
-    src : str
-        The URL the iframe uses, relative to the page that displays it.
+    path : pathlib.Path or None
+        The HTML file, or None when the view is embedded.
+    src : str or None
+        The URL the iframe uses, relative to the displaying page; None when embedded.
+    page : str
+        The viewer's HTML.
     """
 
-    def __init__(self, path, src, height, caption):
-        self.path, self.src, self.height, self.caption = pathlib.Path(path), src, int(height), caption
+    def __init__(self, path, src, height, caption, page=None):
+        self.path = pathlib.Path(path) if path is not None else None
+        self.src, self.height, self.caption, self.page = src, int(height), caption, page
 
     def _repr_html_(self):
         title = html.escape(self.caption or "interactive 3D view")
+        if self.src is not None:
+            where = f'src="{html.escape(self.src)}"'
+        else:
+            where = f'srcdoc="{html.escape(self.page, quote=True)}"'
         return (
-            f'<figure class="curvlib-view"><iframe class="curvlib-3d" src="{html.escape(self.src)}" '
-            f'title="{title}" loading="lazy" style="width:100%;height:{self.height}px;border:1px solid #ddd;'
-            f'border-radius:4px;background:#fff"></iframe>'
-            f'<figcaption>{title} (drag to rotate, scroll or pinch to zoom, double-click to reset)</figcaption></figure>'
+            f'<figure class="curvlib-view"><iframe class="curvlib-3d" {where} '
+            f'title="{title}" loading="lazy" style="width:100%;height:{self.height}px;max-height:60vh;'
+            f'border:1px solid #ddd;border-radius:4px;background:#fff"></iframe>'
+            f'<figcaption>{title} (drag to rotate; click the view or hold Ctrl/⌘ to zoom with the wheel; '
+            f'two fingers to rotate or pinch on a touch screen; double-click to reset)</figcaption></figure>'
         )
 
     def __repr__(self):
-        return f"InteractiveView({self.path.name})"
+        return f"InteractiveView({self.path.name if self.path is not None else 'embedded'})"
 
 
 _PAGE = """<!DOCTYPE html>
@@ -203,15 +245,19 @@ def _rotation(azimuth, elevation):
     return np.stack([x, y, eye])  # rows: view axes in world coordinates
 
 
-def interactive_view(V, F, values=None, *, name, cmap="RdBu_r", clim=None, symmetric=True, title="",
+def interactive_view(V, F, values=None, *, name, cmap="RdBu_r", clim=None, symmetric=True, robust=True, title="",
                      color=(0.8, 0.8, 0.82), azimuth=-40.0, elevation=30.0, height=420, caption=None,
-                     relative_to="book"):
-    """Write a rotatable 3D view of a mesh coloured by a per-vertex scalar.
+                     relative_to="book", embed=None):
+    """A rotatable 3D view of a mesh coloured by a per-vertex scalar.
 
-    The view is one small HTML file with the mesh data and curvlib's own
+    The view is one small HTML page with the mesh data and curvlib's own
     WebGL viewer inlined (no library, no network, no kernel): drag to rotate,
-    wheel or pinch to zoom, double-click to reset. The returned object
-    displays it in a lazily loaded ``<iframe>`` in a notebook or book page.
+    click the view (or hold Ctrl/⌘) and use the wheel to zoom, two fingers
+    on a touch screen, double-click to reset. The returned object displays
+    it in a lazily loaded ``<iframe>``: in the book's build the page is
+    written to :func:`views_dir` and the iframe points at it; anywhere else
+    it is embedded in the iframe (``srcdoc``), so it shows in JupyterLab,
+    Colab or a notebook copied out of the repository.
 
     Parameters
     ----------
@@ -223,9 +269,13 @@ def interactive_view(V, F, values=None, *, name, cmap="RdBu_r", clim=None, symme
     cmap : str
         Matplotlib colour map. Signed curvature: a diverging map, centred at 0.
     clim : (float, float), optional
-        Colour limits; default ``+-max|values|`` if `symmetric`, else min/max.
+        Colour limits; default robust ones, as :func:`curvature_figure`:
+        ``+-`` the 98th percentile of ``|values|`` if `symmetric`, else the
+        2nd and 98th percentiles.
     symmetric : bool
         Centre the default colour limits at 0.
+    robust : bool
+        Default limits from percentiles (True) or the extremes (False).
     title : str
         Label of the colour bar.
     color : (float, float, float)
@@ -239,6 +289,10 @@ def interactive_view(V, F, values=None, *, name, cmap="RdBu_r", clim=None, symme
     relative_to : str
         Folder of the displaying page relative to the book root; the iframe
         source is computed from it (pages live in ``book/``).
+    embed : bool, optional
+        Embed the page in the iframe (True) or write it to :func:`views_dir`
+        and link it (False). Default: link in the book's build
+        (:func:`in_book_build`), embed everywhere else.
 
     Returns
     -------
@@ -247,9 +301,12 @@ def interactive_view(V, F, values=None, *, name, cmap="RdBu_r", clim=None, symme
     Examples
     --------
     >>> import os, tempfile, curvlib, curvlib.plotting
-    >>> os.environ["CURVLIB_VIEWS_DIR"] = tempfile.mkdtemp()
     >>> s = curvlib.shapes.icosphere(2)
-    >>> view = curvlib.plotting.interactive_view(s.V, s.F, s.V[:, 2], name="demo", title="z")
+    >>> view = curvlib.plotting.interactive_view(s.V, s.F, s.V[:, 2], name="demo", title="z", embed=True)
+    >>> view.src is None, view.path is None, "srcdoc=" in view._repr_html_()
+    (True, True, True)
+    >>> os.environ["CURVLIB_VIEWS_DIR"] = tempfile.mkdtemp()
+    >>> view = curvlib.plotting.interactive_view(s.V, s.F, s.V[:, 2], name="demo", title="z", embed=False)
     >>> view.src, view.path.stat().st_size < 100_000
     ('../views/demo.html', True)
     """
@@ -270,9 +327,7 @@ def interactive_view(V, F, values=None, *, name, cmap="RdBu_r", clim=None, symme
         if values.shape != (len(V),):
             raise MeshError(f"values must have shape ({len(V)},); got {values.shape}")
         if clim is None:
-            finite = values[np.isfinite(values)]
-            m = float(np.max(np.abs(finite))) if finite.size else 1.0
-            clim = (-m, m) if symmetric else (float(finite.min()), float(finite.max()))
+            clim = _default_clim(values, symmetric, robust)
         lo, hi = clim
         t = np.clip((values - lo) / ((hi - lo) or 1.0), 0, 1)
         rgb = ramp(np.nan_to_num(t, nan=0.5))[:, :3]
@@ -295,9 +350,13 @@ def interactive_view(V, F, values=None, *, name, cmap="RdBu_r", clim=None, symme
     script = (pathlib.Path(__file__).with_name("_viewer.js")).read_text()
     page = _PAGE.format(title=html.escape(caption or title or name), stops=stops, bar=bar,
                         data=json.dumps(data), script=script)
+    if embed is None:
+        embed = not in_book_build()
+    if embed:
+        return InteractiveView(None, None, height, caption, page)
     folder = views_dir()
     folder.mkdir(parents=True, exist_ok=True)
     path = folder / f"{name}.html"
     path.write_text(page, encoding="utf-8")
     depth = len(pathlib.PurePosixPath(relative_to).parts) if relative_to else 0
-    return InteractiveView(path, "../" * depth + f"views/{name}.html", height, caption)
+    return InteractiveView(path, "../" * depth + f"views/{name}.html", height, caption, page)
