@@ -85,6 +85,16 @@ def check_mesh(V, F):
     return V, F
 
 
+def _mesh_arg(V, F):
+    """``(V, F)`` as given, or, with F omitted (None), the arrays of the mesh object V (:func:`as_mesh`:
+    a trimesh or PyVista mesh, a ``(V, F)`` pair, a path), so that every curvature function takes both."""
+    if F is None:
+        from .as_mesh import as_mesh
+
+        return as_mesh(V)
+    return V, F
+
+
 def _check_vertices(V):
     try:
         arr = np.asarray(V)

@@ -5,7 +5,7 @@ import numpy as np
 from ._rusink_core import _blocks, _cross, _dot, _gather, max_normals
 from ._tensor_frames import (Curvature, _tangent_frames_cm, check_normals, check_rings, face_star,
                              principal_from_tensor, result)
-from .check_mesh import MeshError, check_mesh
+from .check_mesh import check_mesh, _mesh_arg, MeshError
 
 __all__ = ["corrected_curvature"]
 
@@ -30,7 +30,7 @@ def _face_measures(V, F, U):
     return mu0, mu1, mu2, muXY
 
 
-def corrected_curvature(V, F, *, rings=1, normals=None, hk="tensor"):
+def corrected_curvature(V, F=None, *, rings=1, normals=None, hk="tensor"):
     """Curvatures from the interpolated corrected curvature measures (CGAL 6's estimator).
 
     With the vertex normals u linearly interpolated on each face
@@ -79,6 +79,7 @@ def corrected_curvature(V, F, *, rings=1, normals=None, hk="tensor"):
         Vertex positions.
     F : (m, 3) int array
         Triangles, consistently oriented.
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
     rings : int, optional
         Neighbourhood size (default 1, the incident faces).
     normals : (n, 3) float array, optional
@@ -123,7 +124,7 @@ def corrected_curvature(V, F, *, rings=1, normals=None, hk="tensor"):
     rings = check_rings(rings)
     if hk not in _HK:
         raise MeshError(f"unknown hk {hk!r}; choose one of {', '.join(_HK)}")
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     n = len(V)
     VT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(F.T)
     UT = max_normals(VT, FT, n) if normals is None else np.ascontiguousarray(check_normals(normals, n).T)

@@ -4,7 +4,7 @@ import numpy as np
 
 from ._corners import corners
 from .angle_defect import _defect
-from .check_mesh import check_mesh
+from .check_mesh import check_mesh, _mesh_arg
 from .internal_angles import _internal_angles
 from ._areas import check_area, dual_areas
 from .vertex_areas import _referenced_with_area
@@ -12,7 +12,7 @@ from .vertex_areas import _referenced_with_area
 __all__ = ["gaussian_curvature"]
 
 
-def gaussian_curvature(V, F, *, integrated=False, area="mixed"):
+def gaussian_curvature(V, F=None, *, integrated=False, area="mixed"):
     """Gaussian curvature K at every vertex from the angle defect (5.17).
 
     Integrated (``integrated=True``): the angle defect ``2 pi - sum(theta)``,
@@ -30,6 +30,7 @@ def gaussian_curvature(V, F, *, integrated=False, area="mixed"):
         Vertex positions.
     F : (m, 3) int array
         Triangles.
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
     integrated : bool, optional
         Return the integrated value (angle defect) instead of the pointwise one.
     area : {"mixed", "barycentric", "circumcentric", "voronoi"}, optional
@@ -63,7 +64,7 @@ def gaussian_curvature(V, F, *, integrated=False, area="mixed"):
     >>> bool(abs(total - 4 * np.pi) < 1e-10)        # Gauss-Bonnet
     True
     """
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     if not integrated:
         area = check_area(area)
     return _gaussian_curvature(V, F, integrated, area, corners(V, F))

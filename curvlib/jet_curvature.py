@@ -5,7 +5,7 @@ import numpy as np
 from ._jet_fit import DEGREES, fit_all, layout
 from ._quadric_fit import angle_normals, face_sharing, grow
 from ._tensor_frames import check_normals, check_rings, principal_from_tensor, result, tangent_frames
-from .check_mesh import MeshError, check_mesh
+from .check_mesh import check_mesh, _mesh_arg, MeshError
 
 __all__ = ["jet_curvature"]
 
@@ -18,7 +18,7 @@ def _check_degree(degree):
     return int(degree)
 
 
-def jet_curvature(V, F, *, rings=2, degree=3, normals=None):
+def jet_curvature(V, F=None, *, rings=2, degree=3, normals=None):
     """Principal curvatures and directions from a fitted osculating jet (degree 2, 3 or 4).
 
     At every vertex p with unit normal n and an orthonormal tangent frame
@@ -80,6 +80,7 @@ def jet_curvature(V, F, *, rings=2, degree=3, normals=None):
         Vertex positions.
     F : (m, 3) int array
         Triangles, consistently oriented.
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
     rings : int, optional
         Size of the neighbourhood in rings of edges (default 2).
     degree : {2, 3, 4}, optional
@@ -123,7 +124,7 @@ def jet_curvature(V, F, *, rings=2, degree=3, normals=None):
     """
     rings = check_rings(rings)
     degree = _check_degree(degree)
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     n = len(V)
     if normals is not None:
         N = check_normals(normals, n)

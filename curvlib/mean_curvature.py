@@ -3,7 +3,7 @@
 import numpy as np
 
 from ._corners import corners, dot3
-from .check_mesh import MeshError, _some, check_mesh
+from .check_mesh import check_mesh, _mesh_arg, MeshError, _some
 from ._dihedral_h import dihedral_hint
 from .cotan_laplacian import _area_gradient, _corner_cotangents
 from .edges import _edge_counts
@@ -18,7 +18,7 @@ __all__ = ["mean_curvature", "MEAN_CURVATURE_METHODS"]
 MEAN_CURVATURE_METHODS = ("cotan", "dihedral")
 
 
-def mean_curvature(V, F, *, method="cotan", integrated=False, area="mixed"):
+def mean_curvature(V, F=None, *, method="cotan", integrated=False, area="mixed"):
     """Mean curvature H at every vertex, ``H = (kmin + kmax) / 2``.
 
     Sign convention: positive where the surface is convex with respect to
@@ -56,6 +56,7 @@ def mean_curvature(V, F, *, method="cotan", integrated=False, area="mixed"):
         Vertex positions.
     F : (m, 3) int array
         Triangles, consistently oriented (the orientation sets the sign).
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
     method : {"cotan", "dihedral"}, optional
         See above.
     integrated : bool, optional
@@ -105,7 +106,7 @@ def mean_curvature(V, F, *, method="cotan", integrated=False, area="mixed"):
     """
     if method not in MEAN_CURVATURE_METHODS:
         raise MeshError(f"unknown mean curvature method {method!r}; choose one of {', '.join(MEAN_CURVATURE_METHODS)}")
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     if not integrated:
         area = check_area(area)
     return _mean_curvature(V, F, method, integrated, area, corners(V, F), _edge_counts(F))

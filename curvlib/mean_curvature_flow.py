@@ -7,7 +7,7 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from .check_mesh import MeshError, _count, _some, check_mesh
+from .check_mesh import MeshError, _count, _mesh_arg, _some, check_mesh
 from .cotan_laplacian import cotan_laplacian
 from .mass_matrix import mass_matrix
 
@@ -161,9 +161,9 @@ class MeanCurvatureFlow:
     True
     """
 
-    def __init__(self, V, F, *, scheme="implicit", dt, normalize=None, freeze_operator=False,
+    def __init__(self, V, F=None, *, scheme="implicit", dt, normalize=None, freeze_operator=False,
                  fixed_vertices=None, on_degenerate="raise", fixed=None):
-        V, F = check_mesh(V, F)
+        V, F = check_mesh(*_mesh_arg(V, F))
         if fixed is not None:
             warnings.warn("MeanCurvatureFlow(fixed=...) is deprecated: it freezes the operator, so it is now "
                           "called freeze_operator=...; to hold vertices in place use fixed_vertices=...",
@@ -467,7 +467,7 @@ def _progress(progress, steps):
     raise MeshError(f"progress must be None, True/False or a callable (step, steps, X); got {progress!r}")
 
 
-def mean_curvature_flow(V, F, *, dt, steps, scheme="implicit", normalize=None, return_steps=False,
+def mean_curvature_flow(V, F=None, *, dt, steps, scheme="implicit", normalize=None, return_steps=False,
                         progress=None, freeze_operator=False, fixed_vertices=None, on_degenerate="raise",
                         fixed=None):
     """Run mean curvature flow (gradient descent on area) on a triangle mesh.
@@ -488,7 +488,7 @@ def mean_curvature_flow(V, F, *, dt, steps, scheme="implicit", normalize=None, r
     V : (n, 3) float array
         Vertex positions.
     F : (m, 3) int array
-        Triangles.
+        Triangles. Omit it to pass a mesh object (trimesh, PyVista) as `V`.
     dt : float
         Time step (length squared), > 0.
     steps : int
@@ -549,7 +549,8 @@ def mean_curvature_flow(V, F, *, dt, steps, scheme="implicit", normalize=None, r
                       "called freeze_operator=...; to hold vertices in place use fixed_vertices=...",
                       DeprecationWarning, stacklevel=2)
         freeze_operator = fixed
+    V, F = check_mesh(*_mesh_arg(V, F))
     flow = MeanCurvatureFlow(V, F, scheme=scheme, dt=dt, normalize=normalize, freeze_operator=freeze_operator,
                              fixed_vertices=fixed_vertices, on_degenerate=on_degenerate)
-    X = flow.run(check_mesh(V, F)[0], steps, return_steps=return_steps, progress=progress, _stacklevel=3)
+    X = flow.run(V, steps, return_steps=return_steps, progress=progress, _stacklevel=3)
     return X

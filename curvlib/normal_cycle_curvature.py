@@ -5,12 +5,12 @@ import numpy as np
 from ._ncycle_core import face_normals_and_area_normals, face_tensors, halfedge_twins, star_sums
 from ._rusink_core import _dot
 from ._tensor_frames import _tangent_frames_cm, check_rings, principal_from_tensor, result
-from .check_mesh import check_mesh
+from .check_mesh import check_mesh, _mesh_arg
 
 __all__ = ["normal_cycle_curvature"]
 
 
-def normal_cycle_curvature(V, F, *, rings=2):
+def normal_cycle_curvature(V, F=None, *, rings=2):
     """Principal curvatures and directions from the normal-cycle tensor (Cohen-Steiner & Morvan 2003).
 
     Every edge e carries the tensor ``beta_e l_e ê ê^T``: its signed dihedral
@@ -47,6 +47,7 @@ def normal_cycle_curvature(V, F, *, rings=2):
         Vertex positions.
     F : (m, 3) int array
         Triangles, consistently oriented.
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
     rings : int, optional
         Size of the neighbourhood (default 2).
 
@@ -75,7 +76,7 @@ def normal_cycle_curvature(V, F, *, rings=2):
     True
     """
     rings = check_rings(rings)
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     n = len(V)
     # blocked per-face kernels on half-edges, see _ncycle_core
     VT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(F.T)

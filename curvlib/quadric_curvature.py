@@ -4,7 +4,7 @@ import numpy as np
 
 from ._quadric_fit import angle_normals, face_sharing, fit_all, grow
 from ._tensor_frames import check_normals, check_rings, principal_from_tensor, result, tangent_frames
-from .check_mesh import check_mesh
+from .check_mesh import check_mesh, _mesh_arg
 
 __all__ = ["quadric_curvature"]
 
@@ -12,7 +12,7 @@ _MIN_POINTS = 6     # neighbours needed (5 unknowns, one spare)
 _MAX_EXTRA = 3      # extra rings grown for vertices with too few neighbours
 
 
-def quadric_curvature(V, F, *, rings=2, normals=None):
+def quadric_curvature(V, F=None, *, rings=2, normals=None):
     """Principal curvatures and directions from a quadric height-function fit.
 
     At every vertex p with unit normal n and an orthonormal tangent frame
@@ -52,6 +52,7 @@ def quadric_curvature(V, F, *, rings=2, normals=None):
         Vertex positions.
     F : (m, 3) int array
         Triangles, consistently oriented.
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
     rings : int, optional
         Size of the neighbourhood in rings of edges (default 2; libigl uses 5).
     normals : (n, 3) float array, optional
@@ -83,7 +84,7 @@ def quadric_curvature(V, F, *, rings=2, normals=None):
     True
     """
     rings = check_rings(rings)
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     n = len(V)
     N, h = angle_normals(V, F, normals is None)   # h: mean edge length (per face side)
     h = h or 1.0

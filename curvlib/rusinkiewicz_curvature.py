@@ -6,7 +6,7 @@ from ._degenerate import degenerate_faces
 from ._rusink_core import _dot, max_normals, rusinkiewicz_tensors
 from ._tensor_frames import _tangent_frames_cm, check_normals, principal_from_tensor, result
 from ._areas import check_area, corner_area_array
-from .check_mesh import check_mesh
+from .check_mesh import check_mesh, _mesh_arg
 
 __all__ = ["rusinkiewicz_curvature"]
 
@@ -37,7 +37,7 @@ def _voronoi_corner_areas(V, F):
     return C
 
 
-def rusinkiewicz_curvature(V, F, *, normals=None, area="mixed", _typeset=False):
+def rusinkiewicz_curvature(V, F=None, *, normals=None, area="mixed", _typeset=False):
     """Principal curvatures and directions by Rusinkiewicz's (2004) estimator, §5.7.1.
 
     1. Vertex normals n_i (default Max's weights, exact on a sphere, as
@@ -69,6 +69,7 @@ def rusinkiewicz_curvature(V, F, *, normals=None, area="mixed", _typeset=False):
         Vertex positions.
     F : (m, 3) int array
         Triangles, consistently oriented.
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
     normals : (n, 3) float array, optional
         Vertex normals to use instead of Max's (e.g. exact ones).
     area : {"mixed", "barycentric", "circumcentric", "voronoi"}, optional
@@ -114,7 +115,7 @@ def rusinkiewicz_curvature(V, F, *, normals=None, area="mixed", _typeset=False):
     [0.175 0.325]
     """
     area = check_area(area)
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     n = len(V)
     # blocked per-face kernels on the transposed (coordinate-major) arrays, see _rusink_core
     VT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(F.T)

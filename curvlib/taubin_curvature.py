@@ -5,12 +5,12 @@ import numpy as np
 from ._ncycle_core import face_normals_and_area_normals
 from ._rusink_core import _blocks, _dot, _gather
 from ._tensor_frames import _tangent_frames_cm, principal_from_tensor, result
-from .check_mesh import check_mesh
+from .check_mesh import check_mesh, _mesh_arg
 
 __all__ = ["taubin_curvature"]
 
 
-def taubin_curvature(V, F):
+def taubin_curvature(V, F=None):
     """Principal curvatures and directions by Taubin's (1995) tensor, §5.7.1.
 
     For every vertex v with (area-weighted) unit normal n and every
@@ -46,6 +46,7 @@ def taubin_curvature(V, F):
         Vertex positions.
     F : (m, 3) int array
         Triangles, consistently oriented (the orientation sets the sign).
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
 
     Returns
     -------
@@ -73,7 +74,7 @@ def taubin_curvature(V, F):
     >>> bool(np.abs(c.kmin - 0.5).max() > 0.1)                # kmin, kmax are not
     True
     """
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     n, m = len(V), len(F)
     VT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(F.T)
     _, dbl, NT = face_normals_and_area_normals(VT, FT, n)  # twice the face areas; area-weighted normals
