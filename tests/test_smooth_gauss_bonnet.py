@@ -59,3 +59,62 @@ def test_errors():
         total_gaussian_curvature(S, (0, 1))
     with pytest.raises(MeshError, match="curve must be a pair"):
         total_geodesic_curvature(S, (s,), s, (0, 1))
+
+
+# --- Gauss-Bonnet derived on an arbitrary surface of revolution (unit-speed profile) ------------------------
+
+rho_f = sp.Function("rho", positive=True)
+z_f = sp.Function("z")
+A_, B_ = sp.symbols("a b", real=True)
+
+
+def test_revolution_K_and_total_K_for_an_arbitrary_profile():
+    from curvlib.smooth import gauss_bonnet_of_revolution, surface_of_revolution
+    rho, z = rho_f(s), z_f(s)
+    gb = gauss_bonnet_of_revolution(rho, z, s, A_, B_)
+    assert sp.simplify(gb.K + rho.diff(s, 2) / rho) == 0 and gb.area_element == rho
+    d = rho.diff(s)
+    assert sp.simplify(gb.total_K - 2 * PI * (d.subs(s, A_) - d.subs(s, B_))) == 0
+    # the same K from the embedding (det I^-1 II), once z' = sqrt(1 - rho'^2) imposes unit speed
+    zp = sp.sqrt(1 - d ** 2)
+    K_emb = surface_of_revolution(rho, z, s).K.subs(z.diff(s, 2), zp.diff(s)).subs(z.diff(s), zp)
+    assert sp.simplify(K_emb - gb.K) == 0
+
+
+@pytest.mark.parametrize("poles, chi", [((), 0), ("a", 1), ("b", 1), ("ab", 2)])
+def test_revolution_total_is_2_pi_chi(poles, chi):
+    """Band (chi 0), cap at either end (chi 1), closed surface (chi 2): the rho' terms cancel."""
+    from curvlib.smooth import gauss_bonnet_of_revolution
+    gb = gauss_bonnet_of_revolution(rho_f(s), z_f(s), s, A_, B_, poles=poles)
+    assert gb.chi == chi and gb.total == 2 * PI * chi
+    if poles == ():
+        assert gb.boundary != 0 and sp.simplify(gb.boundary + gb.total_K) == 0
+    if poles == "ab":
+        assert gb.boundary == 0
+
+
+def test_revolution_concrete_profiles_agree_with_the_integrals():
+    """Unit sphere cap (pole found from rho(0) = 0), a torus band, a cone: against the 2-D integrals above."""
+    from curvlib.smooth import gauss_bonnet_of_revolution
+    cap = gauss_bonnet_of_revolution(sp.sin(s), sp.cos(s), s, 0, 1)
+    area_term = total_gaussian_curvature(catalogue.sphere(1), ((0, 1), (0, 2 * PI)))
+    boundary = total_geodesic_curvature(catalogue.sphere(1), (1, s), s, (0, 2 * PI))
+    assert cap.chi == 1 and cap.total == 2 * PI
+    assert sp.simplify(cap.total_K - area_term.value) == 0 and sp.simplify(cap.boundary - boundary.value) == 0
+    band = gauss_bonnet_of_revolution(2 + sp.cos(s), sp.sin(s), s, -PI / 3, PI / 2)   # outer part of a torus
+    assert band.chi == 0 and band.total == 0 and sp.simplify(band.total_K) != 0
+    # a cone point: rho'(0) = sin(alpha) < 1, so the total falls short of 2 pi by the angle defect
+    alpha = PI / 6
+    cone = gauss_bonnet_of_revolution(s * sp.sin(alpha), s * sp.cos(alpha), s, 0, 1)
+    assert cone.chi == 1 and cone.total_K == 0
+    assert sp.simplify(2 * PI - cone.total - 2 * PI * (1 - sp.sin(alpha))) == 0
+
+
+def test_revolution_bad_input():
+    from curvlib.smooth import MetricError, gauss_bonnet_of_revolution
+    with pytest.raises(MetricError, match="unit speed"):
+        gauss_bonnet_of_revolution(s, s, s, 0, 1)
+    with pytest.raises(MetricError, match="poles"):
+        gauss_bonnet_of_revolution(rho_f(s), z_f(s), s, 0, 1, poles="c")
+    with pytest.raises(MetricError, match="Symbol"):
+        gauss_bonnet_of_revolution(rho_f(s), z_f(s), 1, 0, 1)

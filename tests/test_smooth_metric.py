@@ -93,3 +93,23 @@ def test_bad_input():
         gaussian_curvature_from_metric(sp.Matrix([1, 2]), 0, 1, x, y)
     with pytest.raises(MetricError, match="ParametricSurface or a metric"):
         metric_of(3)
+
+
+def test_geodesic_curvature_from_metric_equals_the_embedded_one():
+    """Signed kappa_g from E, F, G alone vs gamma'' . (n x gamma') / |gamma'|^3 in R^3, on a non-orthogonal chart."""
+    from curvlib.smooth import geodesic_curvature_from_metric
+    t = sp.Symbol("t", real=True)
+    S = graph(x ** 2 / 3 + x * y / 5 - y ** 2 + x ** 3 / 7, x, y)
+    curve = (t, t ** 2 / 2 - sp.Rational(3, 10))
+    kg = sp.lambdify(t, geodesic_curvature_from_metric(*metric_of(S), curve, t))
+    at = {x: curve[0], y: curve[1]}
+    g = S.X.subs(at, simultaneous=True)
+    g1, g2, n = g.diff(t), g.diff(t, 2), S.n.subs(at, simultaneous=True)
+    kg3 = sp.lambdify(t, g2.dot(n.cross(g1)) / g1.dot(g1) ** sp.Rational(3, 2))
+    ts = np.linspace(-1, 1, 9)
+    vals = np.array([kg(q) for q in ts])
+    assert np.abs(vals).min() > 0.1                       # not a comparison of zeros
+    assert np.allclose(vals, [kg3(q) for q in ts], rtol=1e-12, atol=1e-14)   # same quantity, rounding only
+    # reversing the curve flips the sign
+    back = geodesic_curvature_from_metric(*metric_of(S), (-t, t ** 2 / 2 - sp.Rational(3, 10)), t)
+    assert np.isclose(float(back.subs(t, -0.4)), -kg(0.4), rtol=1e-12)

@@ -17,10 +17,12 @@ Contents, by topic:
   :func:`jacobi_series`, and :func:`geodesic_circle_of_revolution`;
   the limits :func:`curvature_from_circumference`, :func:`curvature_from_area`;
 - Gauss–Bonnet (5.11), (5.16): :func:`total_gaussian_curvature`,
-  :func:`total_geodesic_curvature`;
+  :func:`total_geodesic_curvature`, and the derivation on any surface of
+  revolution :func:`gauss_bonnet_of_revolution`;
 - intrinsic geometry from a metric alone (Theorema Egregium, §5.5):
   :func:`gaussian_curvature_from_metric` (Brioschi), :func:`christoffel_symbols`,
-  :func:`laplace_beltrami`, :func:`metric_of`, :class:`MetricError`.
+  :func:`laplace_beltrami`, :func:`geodesic_curvature_from_metric`, :func:`metric_of`,
+  :class:`MetricError`.
 
 All curvatures follow curvlib's convention: ``II(a, b) = a . dn(b)`` (no
 minus sign), outward normals on closed surfaces, sphere positive,
@@ -34,10 +36,13 @@ from .geodesic_circle import (
     GeodesicCircle, curvature_from_area, curvature_from_circumference, geodesic_circle, geodesic_circle_of_revolution,
     geodesic_circle_series, jacobi_series,
 )
-from .gauss_bonnet import total_gaussian_curvature, total_geodesic_curvature, Integral
+from .gauss_bonnet import (
+    GaussBonnetOfRevolution, Integral, gauss_bonnet_of_revolution, total_gaussian_curvature, total_geodesic_curvature,
+)
 from .geodesic_disk import ShotGeodesicCircle, geodesic_circle_at, shoot_geodesic_circle
 from .metric import (
-    MetricError, christoffel_symbols, gaussian_curvature_from_metric, laplace_beltrami, metric_of,
+    MetricError, christoffel_symbols, gaussian_curvature_from_metric, geodesic_curvature_from_metric, laplace_beltrami,
+    metric_of,
 )
 
 __all__ = [
@@ -47,5 +52,7 @@ __all__ = [
     "curvature_from_circumference", "curvature_from_area", "GeodesicCircle",
     "geodesic_circle_at", "shoot_geodesic_circle", "ShotGeodesicCircle",
     "total_gaussian_curvature", "total_geodesic_curvature", "Integral",
-    "gaussian_curvature_from_metric", "christoffel_symbols", "laplace_beltrami", "metric_of", "MetricError",
+    "gauss_bonnet_of_revolution", "GaussBonnetOfRevolution",
+    "gaussian_curvature_from_metric", "christoffel_symbols", "laplace_beltrami", "geodesic_curvature_from_metric",
+    "metric_of", "MetricError",
 ]

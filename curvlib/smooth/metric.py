@@ -15,7 +15,7 @@ from ..check_mesh import MeshError
 from ._simplify import tidy
 
 __all__ = ["MetricError", "metric_of", "gaussian_curvature_from_metric", "christoffel_symbols",
-           "laplace_beltrami"]
+           "laplace_beltrami", "geodesic_curvature_from_metric"]
 
 
 class MetricError(MeshError):
@@ -261,3 +261,54 @@ def laplace_beltrami(f, E, F, G, u, v, *, at=None):
     if at is not None:
         return tidy(out)
     return tidy(sp.cancel(sp.together(out)) if out.is_rational_function(u, v) else out)
+
+
+def geodesic_curvature_from_metric(E, F, G, u, v, curve, t):
+    """Signed geodesic curvature of a curve ``t -> (u(t), v(t))`` from the metric alone.
+
+    ``kappa_g = <nabla_T T, J T>`` with ``T`` the unit tangent and ``J`` the
+    rotation by +90 degrees in the orientation of the chart ``(u, v)`` (for
+    a ParametricSurface: seen from the side ``n = X_u x X_v`` points to),
+    so it is positive when the curve turns to its left, as in
+    :func:`~curvlib.smooth.total_geodesic_curvature`. In coordinates,
+    with ``w = (u', v')`` and ``a = w' + Gamma(w, w)`` (the covariant
+    acceleration),
+
+    ``kappa_g = sqrt(EG - F^2) (w^1 a^2 - w^2 a^1) / |w|^3``.
+
+    Parameters
+    ----------
+    E, F, G, u, v
+        As in :func:`gaussian_curvature_from_metric`.
+    curve : pair of sympy expressions in `t`
+    t : sympy Symbol
+
+    Returns
+    -------
+    sympy expression in `t` (simplified when cheap)
+
+    Examples
+    --------
+    The circle of latitude at polar angle ``pi/3`` on the unit sphere,
+    traversed eastward, turns north (to its left) with ``kappa_g = cot(pi/3)``:
+
+    >>> import sympy as sp
+    >>> from curvlib.smooth import catalogue, geodesic_curvature_from_metric, metric_of
+    >>> t = sp.Symbol("t", real=True)
+    >>> geodesic_curvature_from_metric(*metric_of(catalogue.sphere(1)), (sp.pi / 3, t), t)
+    sqrt(3)/3
+    """
+    E, F, G, u, v = _check(E, F, G, u, v)
+    W = _det_W(E, F, G)
+    try:
+        cu, cv = (sp.sympify(c) for c in curve)
+    except (TypeError, ValueError, sp.SympifyError):
+        raise MetricError(f"curve must be a pair (u(t), v(t)); got {curve!r}") from None
+    at = {u: cu, v: cv}
+    Gam = [m.subs(at, simultaneous=True) for m in christoffel_symbols(E, F, G, u, v)]
+    w = [cu.diff(t), cv.diff(t)]
+    acc = [w[k].diff(t) + sum(Gam[k][i, j] * w[i] * w[j] for i in range(2) for j in range(2)) for k in range(2)]
+    g = [c.subs(at, simultaneous=True) for c in (E, F, G)]
+    speed2 = g[0] * w[0] ** 2 + 2 * g[1] * w[0] * w[1] + g[2] * w[1] ** 2
+    out = sp.sqrt(W.subs(at, simultaneous=True)) * (w[0] * acc[1] - w[1] * acc[0]) / speed2 ** sp.Rational(3, 2)
+    return tidy(out)
