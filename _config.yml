@@ -56,6 +56,9 @@ sphinx:
     # the book renders with no network; `make vendor` fills _vendor/
     html_static_path: [_vendor, book/_static]
     html_css_files: [curvlib.css]
+    # no search snippets: Sphinx would fetch() every hit's page source, which a
+    # browser refuses on file:// (CORS errors); results show titles and links
+    html_show_search_summary: false
     mathjax_path: mathjax/tex-svg-full.js
     # RequireJS resolves the widget manager (and the fonts it loads) against
     # _static/ (curvlib-require-config.js), where `make vendor` put them

@@ -8,9 +8,18 @@ every ``{solution}`` block and every gated ``{solution-start}`` ...
 ``{solution-end}`` region (text *and* code cells) is cut out, so the
 solutions are absent from the HTML, from the page sources the download
 button offers, and from the notebooks. The build also sets sphinx-exercise's
-``hide_solutions: true`` as a second line of defence.
+``hide_solutions: true`` as a second line of defence. The pages written for
+instructors (INSTRUCTOR_PAGES) are left out of the student edition entirely:
+its sources, table of contents, HTML, search index and notebooks; a link to
+one from another page becomes plain text.
+
+The notebooks (book/_ext/curvlib_notebook.py) are plain Jupyter notebooks:
+MyST turned into Markdown, the book's macros defined, a setup cell that
+imports or installs curvlib (from ``CURVLIB_REPOSITORY_URL``), and every
+programming exercise as an editable stub followed by a check cell.
 """
 
+import json
 import os
 import pathlib
 import re
@@ -21,6 +30,8 @@ import sys
 import yaml
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
+INSTRUCTOR_PAGES = ("instructors",)
+DOC_ROLE = re.compile(r"\{doc\}`(?:([^`<]*?)\s*<)?([^`>]*?)>?`")
 FENCE = re.compile(r"^(`{3,}|:{3,})\{(solution|solution-start|solution-end)\}")
 
 
@@ -59,21 +70,48 @@ def _skip_block(lines, start, fence):
     return j + 1
 
 
-def student_sources():
-    src = ROOT / "_build" / "student-src"
+def student_toc(toc):
+    """The table of contents without the instructors' pages (a part left empty is dropped)."""
+    toc = json.loads(json.dumps(toc))
+    drop = {f"book/{name}" for name in INSTRUCTOR_PAGES}
+    parts = []
+    for part in toc.get("parts", []):
+        chapters = [c for c in part.get("chapters", []) if c.get("file") not in drop]
+        if chapters:
+            parts.append(dict(part, chapters=chapters))
+    toc["parts"] = parts
+    return toc
+
+
+def unlink_instructor_pages(text):
+    """``{doc}`` links to an instructors' page become plain text (the page is not in the edition)."""
+    def plain(m):
+        target = m.group(2).strip().split("/")[-1].removesuffix(".md")
+        if target not in INSTRUCTOR_PAGES:
+            return m.group(0)
+        return (m.group(1) or "").strip() or "the instructors' page"
+    return DOC_ROLE.sub(plain, text)
+
+
+def student_sources(src=None):
+    """Write the student edition's sources (default: _build/student-src); returns (folder, solutions removed)."""
+    src = pathlib.Path(src) if src is not None else ROOT / "_build" / "student-src"
     shutil.rmtree(src, ignore_errors=True)
     (src / "_build" / ".views" / "views").mkdir(parents=True)
     shutil.copytree(ROOT / "book", src / "book", ignore=shutil.ignore_patterns("*.ipynb", ".ipynb_checkpoints"))
     total = 0
+    for name in INSTRUCTOR_PAGES:
+        (src / "book" / f"{name}.md").unlink(missing_ok=True)
     for page in (src / "book").rglob("*.md"):
         text, n = strip_solutions(page.read_text())
-        page.write_text(text)
+        page.write_text(unlink_instructor_pages(text))
         total += n
     config = yaml.safe_load((ROOT / "_config.yml").read_text())
     config["title"] = config["title"] + " (student edition)"
     config["sphinx"]["config"]["hide_solutions"] = True
     (src / "_config.yml").write_text(yaml.safe_dump(config, sort_keys=False, allow_unicode=True))
-    shutil.copy(ROOT / "_toc.yml", src / "_toc.yml")
+    toc = student_toc(yaml.safe_load((ROOT / "_toc.yml").read_text()))
+    (src / "_toc.yml").write_text(yaml.safe_dump(toc, sort_keys=False, allow_unicode=True))
     if (ROOT / "benchmarks" / "results.md").exists():   # included by book/comparison.md
         (src / "benchmarks").mkdir()
         shutil.copy(ROOT / "benchmarks" / "results.md", src / "benchmarks")
@@ -103,18 +141,38 @@ def build():
     print(f"The student edition is at: file://{ROOT / '_build' / 'student' / '_build' / 'html' / 'index.html'}")
 
 
-def notebooks():
-    import jupytext
+def convert_pages(book_root, out, executed_dirs=(), repository_url=None):
+    """Write ``out/book/<page>.ipynb`` for every page of the book at `book_root`; returns the paths."""
+    sys.path.insert(0, str(ROOT / "book" / "_ext"))
+    import curvlib_notebook
 
+    book = curvlib_notebook.Book(book_root)
+    written = []
+    (out / "book").mkdir(parents=True, exist_ok=True)
+    for stale in (out / "book").glob("*.ipynb"):
+        stale.unlink()
+    for page in sorted((pathlib.Path(book_root) / "book").glob("*.md")):
+        nb = curvlib_notebook.page_to_notebook(page, book, repository_url=repository_url,
+                                               executed=curvlib_notebook.executed_copy(page, executed_dirs))
+        path = out / "book" / (page.stem + ".ipynb")
+        curvlib_notebook.write_notebook(nb, path)
+        written.append(path)
+    return written
+
+
+def notebooks():
     src, _ = student_sources()
-    for edition, folder in (("instructor", ROOT / "book"), ("student", src / "book")):
-        # the layout mirrors the repository's (book/<page>.ipynb), so that the folder can be
-        # published as the branch the Colab launch buttons point at (book/_ext/curvlib_book.py)
+    url = os.environ.get("CURVLIB_REPOSITORY_URL", "").strip().rstrip("/") or None
+    if url is None:
+        print("note: CURVLIB_REPOSITORY_URL is not set; the notebooks' setup cell cannot install curvlib "
+              "where it is missing (it says so)")
+    # the executed copies of the pages (myst-nb's jupyter_execute/) give the glued values of the prose
+    executed = {"instructor": [ROOT / "_build"], "student": [ROOT / "_build" / "student" / "_build", ROOT / "_build"]}
+    # the layout mirrors the repository's (book/<page>.ipynb), so that the folder can be
+    # published as the branch the Colab launch buttons point at (book/_ext/curvlib_book.py)
+    for edition, root in (("instructor", ROOT), ("student", src)):
         out = ROOT / "_build" / "notebooks" / edition
-        (out / "book").mkdir(parents=True, exist_ok=True)
-        for page in sorted(folder.glob("*.md")):
-            nb = jupytext.read(page)
-            jupytext.write(nb, out / "book" / (page.stem + ".ipynb"))
+        convert_pages(root, out, executed[edition], url)
         print(f"{edition} notebooks: {out / 'book'}")
 
 

@@ -70,3 +70,33 @@ def test_book_sources_strip_cleanly():
         stripped += n
         assert not directive.search(text), page.name
     assert stripped >= 7  # at least the seven exercises of §5.9 have solutions
+
+
+def test_student_toc_leaves_out_the_instructors_pages():
+    import yaml
+
+    toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
+    files = [c["file"] for part in toc["parts"] for c in part["chapters"]]
+    assert "book/instructors" in files  # the reader edition has it: the test can fail
+    student = student_edition.student_toc(toc)
+    kept = [c["file"] for part in student["parts"] for c in part["chapters"]]
+    assert kept == [f for f in files if f != "book/instructors"]
+    assert student["root"] == toc["root"]
+
+
+def test_links_to_the_instructors_page_become_plain_text():
+    text = "See {doc}`the notes for teachers <instructors>` and {doc}`instructors`; {doc}`exercises` stays."
+    out = student_edition.unlink_instructor_pages(text)
+    assert out == "See the notes for teachers and the instructors' page; {doc}`exercises` stays."
+
+
+def test_student_sources_have_no_instructors_page(tmp_path):
+    import yaml
+
+    src, removed = student_edition.student_sources(tmp_path / "src")
+    assert removed >= 7
+    assert (ROOT / "book" / "instructors.md").exists() and not (src / "book" / "instructors.md").exists()
+    toc = yaml.safe_load((src / "_toc.yml").read_text())
+    assert "book/instructors" not in [c["file"] for part in toc["parts"] for c in part["chapters"]]
+    for page in (src / "book").glob("*.md"):  # nothing links to the missing page (a strict build would fail)
+        assert not re.search(r"\{doc\}`[^`]*instructors", page.read_text()), page.name

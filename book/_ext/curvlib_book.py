@@ -21,11 +21,27 @@
   offline, and sphinx-thebe adds a configuration script twice per page (a
   JavaScript error) that points at a CDN. Its scripts are dropped from every
   page.
+
+* 3D views: the build sets ``CURVLIB_BOOK_BUILD=1``, which the kernels that
+  execute the pages inherit, so that ``curvlib.plotting.interactive_view``
+  writes its views as files beside the HTML (``html_extra_path``) instead of
+  embedding them as it does in any other notebook.
+
+* Notebook download: every page's download menu gets an ``.ipynb`` entry,
+  the page converted by book/_ext/curvlib_notebook.py (plain Markdown, the
+  macros defined, a setup cell, exercise stubs and check cells) and written
+  to ``_notebooks/<page>.ipynb`` in the HTML output. The student edition is
+  built from stripped sources, so its menu offers the student notebook. The
+  link is a plain ``<a download>`` to a relative file
+  (book/_static/curvlib-download.js adds the attribute), which works from
+  file://.
 """
 
 
 import os
+import pathlib
 import re
+import sys
 
 from docutils import nodes
 
@@ -92,9 +108,43 @@ def _launch_to_ipynb(app, pagename, templatename, context, doctree):
 
 def _add_shim(app):
     app.add_js_file("curvlib-mathjax2-shim.js", priority=501)
+    app.add_js_file("curvlib-download.js")
+
+
+def _notebook_book(app):
+    book = getattr(app, "_curvlib_notebook_book", None)
+    if book is None:
+        sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+        import curvlib_notebook
+
+        book = app._curvlib_notebook_book = (curvlib_notebook, curvlib_notebook.Book(app.srcdir))
+    return book
+
+
+def _notebook_download(app, pagename, templatename, context, doctree):
+    """Write the page's notebook into the HTML output and offer it first in the download menu."""
+    if doctree is None or app.builder.format != "html":
+        return
+    source = pathlib.Path(app.env.doc2path(pagename))
+    if source.suffix != ".md" or not source.exists():
+        return
+    module, book = _notebook_book(app)
+    executed = module.executed_copy(source, [pathlib.Path(app.outdir).parent])
+    nb = module.page_to_notebook(source, book, repository_url=module.repository_url(), executed=executed)
+    target = pathlib.Path(app.outdir) / "_notebooks" / f"{pagename}.ipynb"
+    module.write_notebook(nb, target)
+    url = context["pathto"](f"_notebooks/{pagename}.ipynb", 1)
+    for group in context.get("header_buttons", []):
+        if group.get("label") != "download-buttons":
+            continue
+        group["buttons"].insert(0, {"type": "link", "url": url, "text": ".ipynb", "icon": "fas fa-code",
+                                    "tooltip": "Download this page as a Jupyter notebook",
+                                    "label": "download-ipynb-button"})
 
 
 def setup(app):
+    os.environ["CURVLIB_BOOK_BUILD"] = "1"  # inherited by the kernels that execute the pages
+    app.connect("html-page-context", _notebook_download, priority=600)
     app.connect("config-inited", _launch_config)
     app.connect("builder-inited", _add_shim)
     app.connect("html-page-context", _launch_to_ipynb, priority=600)

@@ -1,0 +1,227 @@
+"""The notebooks `make notebooks` writes are plain Jupyter notebooks that run anywhere.
+
+Every page converts to Markdown that JupyterLab and Colab render (no MyST
+fence or role left, the book's macros defined), with a setup cell first and
+the programming exercises as editable stubs followed by check cells; student
+notebooks copied into an empty folder run top to bottom in a fresh kernel.
+"""
+
+import importlib.util
+import os
+import pathlib
+import re
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "book" / "_ext"))
+import curvlib_notebook  # noqa: E402
+
+spec = importlib.util.spec_from_file_location("student_edition", ROOT / "scripts" / "student_edition.py")
+student_edition = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(student_edition)
+
+PAGES = sorted(p.stem for p in (ROOT / "book").glob("*.md"))
+MYST_FENCE = re.compile(r"^\s*(`{3,}|:{3,})\{[\w:.-]+\}", re.M)
+MYST_ROLE = re.compile(r"\{[\w:.-]+\}`")
+CODE_BLOCK = re.compile(r"^(`{3,}|~{3,})[^\n]*\n.*?^\1\s*$", re.M | re.S)
+
+
+def _macros():
+    config = yaml.safe_load((ROOT / "_config.yml").read_text())
+    return config["sphinx"]["config"]["mathjax3_config"]["tex"]["macros"]
+
+
+@pytest.fixture(scope="module")
+def book():
+    return curvlib_notebook.Book(ROOT)
+
+
+@pytest.fixture(scope="module")
+def student_root(tmp_path_factory):
+    src, removed = student_edition.student_sources(tmp_path_factory.mktemp("student") / "src")
+    assert removed > 0
+    return src
+
+
+def _markdown(nb):
+    """Markdown of the notebook's cells except the macros cell, with ordinary code blocks removed."""
+    return [CODE_BLOCK.sub("", c.source) for c in nb.cells
+            if c.cell_type == "markdown" and "curvlib-macros" not in c.metadata.get("tags", [])]
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_page_converts_to_plain_markdown(book, page):
+    nb = curvlib_notebook.page_to_notebook(ROOT / "book" / f"{page}.md", book)
+    macros_cell, setup = nb.cells[0], nb.cells[1]
+    assert macros_cell.cell_type == "markdown" and macros_cell.metadata["jupyter"]["source_hidden"]
+    for name in _macros():
+        assert f"\\newcommand{{\\{name}}}" in macros_cell.source, name
+    assert setup.cell_type == "code" and "curvlib-setup" in setup.metadata["tags"]
+    assert next(c for c in nb.cells if c.cell_type == "code") is setup, "the setup cell must be the first code cell"
+    for text in _markdown(nb):
+        assert not MYST_FENCE.search(text), f"{page}: MyST directive left: {MYST_FENCE.search(text).group(0)!r}"
+        role = MYST_ROLE.search(re.sub(r"`[^`]*`", "", text))
+        assert not role, f"{page}: MyST role left: {role and role.group(0)!r}"
+        for name in _macros():  # expanded inline too (a renderer that ignores \newcommand still shows them)
+            bare = re.search(r"\\" + name + r"(?![A-Za-z])", re.sub(r"`[^`]*`", "", text))
+            assert not bare, f"{page}: macro \\{name} left in {text[max(0, bare.start() - 40):bare.end() + 20]!r}"
+
+
+def test_roles_and_directives_become_links_and_quotes(book):
+    nb = curvlib_notebook.page_to_notebook(ROOT / "book" / "exercises.md", book)
+    text = "\n".join(_markdown(nb))
+    assert "(conventions.ipynb)" in text                                # {doc} -> link to the notebook beside it
+    assert re.search(r"\(Taubin 1995\)", text)                          # {cite:p} -> author-year
+    assert re.search(r"^### Exercise 5\.1 ", text, re.M)                 # exercise statement, headed
+    headed = [c.source for c in nb.cells if c.cell_type == "markdown" and c.source.lstrip().startswith(
+        ("### Exercise", '<a id="ex-'))]
+    assert len(headed) >= 7 + 5                                         # 7 chapter + 5 programming exercises
+    pages_with_admonitions = [p for p in PAGES if "{admonition}" in (ROOT / "book" / f"{p}.md").read_text()]
+    assert pages_with_admonitions
+    nb = curvlib_notebook.page_to_notebook(ROOT / "book" / f"{pages_with_admonitions[0]}.md", book)
+    assert any(re.match(r"^(<a id=[^>]*>\n)?> \*\*", c.source) or "\n> **" in c.source for c in nb.cells
+               if c.cell_type == "markdown"), "an admonition must become a quote with a bold title"
+
+
+def test_glued_values_fill_the_prose(book, tmp_path):
+    """With myst-nb's executed copy of a page, {glue:text} shows the value the book computed."""
+    page = tmp_path / "book" / "glued.md"
+    page.parent.mkdir()
+    page.write_text("---\njupytext:\n  text_representation:\n    format_name: myst\n---\n# T\n\n"
+                    "The radius is {glue:text}`radius:.2f` and {glue:text}`missing`.\n")
+    executed = {"cells": [{"outputs": [{"output_type": "display_data", "metadata": {"scrapbook": {"name": "radius"}},
+                                        "data": {"application/papermill.record/text/plain": "0.44721"}}]}]}
+    nb = curvlib_notebook.page_to_notebook(page, book, executed=executed)
+    text = "\n".join(_markdown(nb))
+    assert "The radius is 0.45 and `missing` (computed in the notebook)." in text
+
+
+def test_exercise_stubs_become_editable_cells_with_check_cells(book):
+    source = (ROOT / "book" / "exercises.md").read_text()
+    stubbed = re.findall(r"^stub\(stubs\.(\w+)\)\s*$", source, re.M)
+    assert len(stubbed) >= 5
+    nb = curvlib_notebook.page_to_notebook(ROOT / "book" / "exercises.md", book)
+    cells = nb.cells
+    exercises = [i for i, c in enumerate(cells) if "curvlib-exercise" in c.metadata.get("tags", [])]
+    assert [cells[i].metadata["curvlib"]["exercise"] for i in exercises] == stubbed
+    for i in exercises:
+        name = cells[i].metadata["curvlib"]["exercise"]
+        assert re.search(rf"^def {name}\(", cells[i].source, re.M) and "raise NotImplementedError" in cells[i].source
+        check = cells[i + 1]
+        assert "curvlib-check" in check.metadata["tags"]
+        assert f"curvlib.exercises.{check.metadata['curvlib']['checker']}({name})" in check.source
+    assert not any(re.match(r"\s*stub\(stubs\.", c.source) for c in cells if c.cell_type == "code")
+
+
+def _setup_source(url):
+    return curvlib_notebook._setup_cell(url).source
+
+
+def test_setup_cell_says_what_to_do_without_a_repository_address(tmp_path):
+    """Where curvlib is missing (isolated interpreter, no site-packages), with no address: a clear error."""
+    code = _setup_source(None)
+    proc = subprocess.run([sys.executable, "-I", "-S", "-c", code], cwd=tmp_path, capture_output=True, text=True)
+    assert proc.returncode != 0
+    assert "ModuleNotFoundError" in proc.stderr and "CURVLIB_REPOSITORY_URL" in proc.stderr
+
+
+def test_setup_cell_installs_from_the_repository_address():
+    code = _setup_source("https://github.com/owner/curvlib/")
+    assert "CURVLIB_PIP = 'curvlib[smooth,plot] @ git+https://github.com/owner/curvlib'" in code
+    assert 'run_line_magic("pip"' in code
+
+
+def test_student_notebooks_leave_out_the_instructors_page(student_root, tmp_path):
+    written = student_edition.convert_pages(student_root, tmp_path / "nb")
+    names = {p.stem for p in written}
+    assert names and not names & set(student_edition.INSTRUCTOR_PAGES)
+    assert names == set(PAGES) - set(student_edition.INSTRUCTOR_PAGES)
+
+
+def _execute(nb_path):
+    import nbclient
+    import nbformat
+
+    nb = nbformat.read(nb_path, as_version=4)
+    env = {k: v for k, v in os.environ.items() if not k.startswith("CURVLIB_")}
+    client = nbclient.NotebookClient(nb, timeout=300, kernel_name="python3",
+                                     resources={"metadata": {"path": str(nb_path.parent)}})
+    old = dict(os.environ)
+    os.environ.clear()
+    os.environ.update(env)  # the kernel inherits it: no book-build marker, no views folder
+    try:
+        client.execute()
+    finally:
+        os.environ.clear()
+        os.environ.update(old)
+    return nb
+
+
+def _outputs(cell):
+    return "".join("".join(o.get("text", "")) + "".join(o.get("data", {}).get("text/html", "")) for o in cell.outputs)
+
+
+def _copy_out(student_root, tmp_path, page):
+    folder = tmp_path / "empty"
+    folder.mkdir(exist_ok=True)
+    nb = curvlib_notebook.page_to_notebook(student_root / "book" / f"{page}.md", curvlib_notebook.Book(student_root))
+    path = folder / f"{page}.ipynb"
+    curvlib_notebook.write_notebook(nb, path)
+    return path
+
+
+def test_student_exercises_notebook_runs_out_of_the_repository(student_root, tmp_path):
+    """Stubs untouched: every check cell says "not implemented yet" and the run goes on to the end."""
+    nb = _execute(_copy_out(student_root, tmp_path, "exercises"))
+    checks = [c for c in nb.cells if "curvlib-check" in c.metadata.get("tags", [])]
+    assert len(checks) >= 5
+    for cell in checks:
+        assert "not implemented yet" in _outputs(cell), _outputs(cell)[:300]
+    assert "curvlib" in _outputs(nb.cells[1]) and "is ready" in _outputs(nb.cells[1])
+    assert nb.cells[-1].cell_type != "code" or nb.cells[-1].execution_count is not None
+
+
+SOLUTION = """import numpy as np
+
+def angle_defect(V, F):
+    P = V[F]
+    a, b = np.roll(P, -1, axis=1) - P, np.roll(P, -2, axis=1) - P
+    theta = np.arctan2(np.linalg.norm(np.cross(a, b), axis=2), np.einsum("fij,fij->fi", a, b))
+    defect = 2 * np.pi - np.bincount(F.ravel(), theta.ravel(), minlength=len(V))
+    E = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
+    edge, count = np.unique(E, axis=0, return_counts=True)
+    defect[edge[count == 1].ravel()] = 0.0
+    return defect
+"""
+
+
+def test_student_notebook_with_a_solution_passes_its_check(student_root, tmp_path):
+    """The check cell reports a pass once the stub's body is written."""
+    path = _copy_out(student_root, tmp_path, "exercises")
+    import nbformat
+
+    nb = nbformat.read(path, as_version=4)
+    for cell in nb.cells:
+        if cell.metadata.get("curvlib", {}).get("exercise") == "angle_defect" and \
+                "curvlib-exercise" in cell.metadata.get("tags", []):
+            cell.source = SOLUTION
+    nbformat.write(nb, path)
+    nb = _execute(path)
+    check = next(c for c in nb.cells if c.metadata.get("curvlib", {}).get("checker") == "check_angle_defect"
+                 and "curvlib-check" in c.metadata.get("tags", []))
+    assert "check_angle_defect: passed" in _outputs(check), _outputs(check)[:500]
+
+
+@pytest.mark.book  # about 70 s on a loaded 2-core machine (PyVista rendering): with the slow tests
+def test_student_notebook_with_a_3d_view_embeds_it(student_root, tmp_path):
+    path = _copy_out(student_root, tmp_path, "gaussian-curvature")
+    nb = _execute(path)
+    views = [o for c in nb.cells for o in c.get("outputs", []) if "curvlib-3d" in _outputs(c)]
+    assert views
+    html = "".join(c for c in (_outputs(cell) for cell in nb.cells) if "curvlib-3d" in c)
+    assert "srcdoc=" in html and 'src="../views/' not in html
+    assert sorted(p.name for p in path.parent.iterdir()) == [path.name]   # nothing written beside it
