@@ -7,6 +7,7 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
+from ._warnings import MeshWarning
 from .check_mesh import MeshError, _count, _mesh_arg, _some, check_mesh
 from .cotan_laplacian import cotan_laplacian
 from .mass_matrix import mass_matrix
@@ -391,9 +392,7 @@ class MeanCurvatureFlow:
 
 
 def _warn(message, stacklevel):
-    """Emit a :class:`curvlib.MeshWarning` (looked up on the package, where it is defined once)."""
-    from . import MeshWarning
-
+    """Emit a :class:`curvlib.MeshWarning`."""
     warnings.warn(message, MeshWarning, stacklevel=stacklevel + 1)
 
 
