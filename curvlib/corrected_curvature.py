@@ -61,8 +61,8 @@ def corrected_curvature(V, F=None, *, rings=1, normals=None, hk="tensor"):
     ``H = sum mu1 / (2 sum mu0)`` and ``K = sum mu2 / sum mu0``; these are
     not the trace and determinant of the anisotropic tensor on a given mesh
     (they agree only in the limit), so on a coarse or sharp mesh they differ
-    from the tensor's (on pyvista's bunny, by up to about 15 where ``|H|``
-    reaches about 90). ``hk="measures"`` returns them in the K and H fields,
+    from the tensor's (on pyvista's airplane by up to 3.9, where the
+    measures' ``|H|`` reaches 5.8). ``hk="measures"`` returns them in the K and H fields,
     beside the tensor's kmin, kmax: the one documented exception to
     ``H = (kmin + kmax) / 2``, for when the scalar measures themselves are
     wanted (on clean tori their H and K errors are about half the tensor's).

@@ -84,3 +84,14 @@ def test_blocked_measures_equal_the_plain_formulas(rings):
         np.testing.assert_allclose(c.K, S[:, 2] / S[:, 0], rtol=1e-12, atol=1e-12)
         np.testing.assert_allclose(c.kmin, kmin, rtol=1e-12, atol=1e-12)
         np.testing.assert_allclose(c.kmax, kmax, rtol=1e-12, atol=1e-12)
+
+
+def test_measures_and_tensor_differ_on_a_real_mesh():
+    """The docstring's example: on pyvista's airplane the scalar measures' H is up to 3.9 away from
+    the tensor's (measured 3.93, where the measures' |H| peaks at 5.80)."""
+    examples = pytest.importorskip("pyvista.examples")
+    V, F = curvlib.read_mesh(examples.planefile)
+    a = curvlib.corrected_curvature(V, F)
+    b = curvlib.corrected_curvature(V, F, hk="measures")
+    assert 3.8 < np.nanmax(np.abs(a.H - b.H)) < 4.0 and 5.7 < np.nanmax(np.abs(b.H)) < 5.9
+    np.testing.assert_allclose(a.H, (a.kmin + a.kmax) / 2, rtol=1e-15)
