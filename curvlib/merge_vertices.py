@@ -26,33 +26,48 @@ _MIX = (np.uint64(0x9E3779B97F4A7C15), np.uint64(0xC2B2AE3D27D4EB4F), np.uint64(
 def _exact_groups(V):
     """For (n, 3) float64 V: ``(rep, k)``, rep[i] = smallest index with bitwise-equal coordinates (-0.0 == 0.0).
 
-    One 64-bit hash per vertex, one sort of the hashes; rows that share a
-    hash are compared exactly, and a hash collision (rows that differ) falls
+    One 64-bit hash per vertex, one sort of the hashes (with the index
+    packed in their low bits); rows that share a hash are compared exactly, and a hash collision (rows that differ) falls
     back to an exact row sort. ``k`` is the number of distinct rows.
     """
     n = len(V)
     W = np.ascontiguousarray(V, dtype=np.float64) + 0.0       # -0.0 + 0.0 == +0.0: one bit pattern for zero
     B = W.view(np.uint64).reshape(n, 3)
-    h = (B[:, 0] * _MIX[0]) ^ (B[:, 1] * _MIX[1]) ^ (B[:, 2] * _MIX[2])   # wraps modulo 2**64
-    h ^= h >> np.uint64(31)
-    order = np.argsort(h, kind="stable")
-    hs = h[order]
+    h = np.zeros(n, np.uint64)
+    for k in range(3):   # splitmix-style mixing of each coordinate (modulo 2**64), then a polynomial combination
+        b = B[:, k] ^ (B[:, k] >> np.uint64(31))
+        b *= _MIX[k]
+        b ^= b >> np.uint64(29)
+        h *= _MIX[0]
+        h += b
+    h ^= h >> np.uint64(32)
+    # sort (hash, index) pairs packed in one uint64 (a plain sort is several times faster than an argsort):
+    # the top 64 - bits bits of the hash, the index below
+    bits = np.uint64(max(1, (n - 1).bit_length()))
+    ks = np.sort(((h >> bits) << bits) | np.arange(n, dtype=np.uint64))
+    order = (ks & ((np.uint64(1) << bits) - np.uint64(1))).astype(np.int64)
+    hs = ks >> bits
     start = np.empty(n, bool)
     start[:1] = True
     np.not_equal(hs[1:], hs[:-1], out=start[1:])
     if start.all():
         return np.arange(n), n
     run = np.cumsum(start) - 1
-    first = order[start][run]                                 # stable sort: the smallest index of each run
-    if not (B[order] == B[first]).all():                      # a collision: different rows, same hash
-        _, inv = np.unique(B, axis=0, return_inverse=True)
-        inv = inv.ravel()
-        first_of = np.full(int(inv.max()) + 1, n, np.int64)
-        np.minimum.at(first_of, inv, np.arange(n))
-        rep = first_of[inv]
-        return rep, len(first_of)
+    first = order[start][run]                                 # (hash, index) order: the smallest index of each run
     rep = np.empty(n, np.int64)
     rep[order] = first
+    Bs = B[order]
+    differ = np.zeros(n, bool)                                # a row unlike the previous one within its run
+    differ[1:] = ~start[1:] & (Bs[1:] != Bs[:-1]).any(axis=1)
+    if differ.any():                                          # collisions: different rows, same hash
+        members = np.isin(run, run[differ])                   # only the runs with a collision, compared exactly
+        idx = order[members]
+        _, inv = np.unique(B[idx], axis=0, return_inverse=True)
+        inv = inv.ravel()
+        first_of = np.full(int(inv.max()) + 1, n, np.int64)
+        np.minimum.at(first_of, inv, idx)
+        rep[idx] = first_of[inv]
+        return rep, int((rep == np.arange(n)).sum())
     return rep, int(start.sum())
 
 

@@ -246,18 +246,49 @@ def _tokens_per_line(block, nlines):
     sp = _SPACE[buf]
     start = ~sp
     start[1:] &= sp[:-1]
-    line = np.cumsum(buf == 10)
-    return np.bincount(line[start], minlength=nlines)[:nlines]
+    tok = np.flatnonzero(start)
+    before = np.searchsorted(tok, np.flatnonzero(buf == 10))   # tokens before each line end
+    ends = np.empty(nlines, np.int64)
+    ends[:len(before)] = before[:nlines]
+    ends[len(before):] = len(tok)
+    return np.diff(ends, prepend=0)
 
 
-def _numbers(block):
-    """All numbers of a whitespace-separated byte block as float64, or None if a token is not a number."""
+def _numbers(block, dtype=np.float64):
+    """All numbers of a whitespace-separated byte block, or None if a token is not one (integers: 5x faster)."""
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("error")
-            return np.fromstring(block, dtype=np.float64, sep=" ")
+            return np.fromstring(block, dtype=dtype, sep=" ")
     except (ValueError, DeprecationWarning):
         return None
+
+
+def _line_table(raw):
+    """(starts, ends) byte offsets of every line of `raw` (ends exclude the newline)."""
+    buf = np.frombuffer(raw, np.uint8)
+    nl = np.flatnonzero(buf == 10)
+    starts = np.r_[0, nl + 1]
+    ends = np.r_[nl, len(raw)]
+    if starts[-1] == len(raw):   # a final newline: no empty last line
+        starts, ends = starts[:-1], ends[:-1]
+    return buf, starts, ends
+
+
+def _gather_lines(raw, starts, ends, rows):
+    """The lines `rows` (sorted indices of a :func:`_line_table`) joined by newlines.
+
+    Consecutive lines are copied as one slice of `raw` (a file holds its
+    vertices, then its faces, in a few long runs).
+    """
+    if len(rows) == 0:
+        return b""
+    brk = np.flatnonzero(np.diff(rows) != 1) + 1
+    a = rows[np.r_[0, brk]]
+    b = rows[np.r_[brk - 1, len(rows) - 1]]
+    if len(a) > 1000:   # many short runs (interleaved lines): line by line
+        return b"\n".join(raw[s:e] for s, e in zip(starts[rows].tolist(), ends[rows].tolist())) + b"\n"
+    return b"".join(raw[s:e] + b"\n" for s, e in zip(starts[a].tolist(), ends[b].tolist()))
 
 
 def _bad_line(path, rows, lineno, what, ncols):
@@ -274,58 +305,42 @@ def _bad_line(path, rows, lineno, what, ncols):
     return None
 
 
-def _coordinates(path, lines, lineno, what, skip=0, ncols=3):
-    """(len(lines), ncols) float64 from byte lines, each `skip` keyword tokens then at least `ncols` numbers."""
-    n = len(lines)
-    if n == 0:
-        return np.zeros((0, ncols))
-    block = b"\n".join(lines)
-    ntok = _tokens_per_line(block, n) - skip
-    if skip:  # the keyword ("v", "vertex") starting every line
-        block = re.sub(rb"(?m)^[ \t]*\S+", b"", block)
-    vals = _numbers(block) if ntok.min() >= ncols else None
-    if vals is not None and len(vals) == ntok.sum():
-        if (ntok == ncols).all():
-            return vals.reshape(n, ncols)
-        start = np.cumsum(ntok) - ntok
-        return vals[start[:, None] + np.arange(ncols)]
-    # slow path, only to name the first bad line
-    rows = [ln.split()[skip:] for ln in lines]
-    err = _bad_line(path, rows, lineno, what, ncols)
-    if err is None:  # every line's first ncols tokens are numbers: the extra tokens were not
-        return np.array([[float(x) for x in r[:ncols]] for r in rows]).reshape(n, ncols)
-    raise err
-
-
-def _lines(raw):
-    """Byte lines with comments cut and continuation lines joined."""
+def _uncomment(raw):
+    """`raw` with continuation lines joined and ``#`` comments blanked (the line count changes only with ``\\``)."""
     if b"\\" in raw:
         raw = re.sub(rb"\\[ \t]*\r?\n", b" ", raw)
-    lines = raw.splitlines()
     if b"#" in raw:
-        lines = [ln.split(b"#", 1)[0] if b"#" in ln else ln for ln in lines]
-    return lines
+        raw = re.sub(rb"#[^\n]*", b"", raw)
+    return raw
 
 
 def _read_obj(path, raw):
-    lines = _lines(raw)
-    if re.search(rb"(?m)^[ \t]+[vf][ \t]", raw):
-        lines = [ln.lstrip() for ln in lines]
-    vi = [k for k, ln in enumerate(lines) if ln[:2] in (b"v ", b"v\t")]
-    fi = [k for k, ln in enumerate(lines) if ln[:2] in (b"f ", b"f\t")]
-    vline = np.array(vi, np.int64) + 1
-    fline = np.array(fi, np.int64) + 1
-    V = _coordinates(path, [lines[k] for k in vi], vline, "vertex", skip=1)
-    if not fi:
+    if b"\\\n" in raw or b"\\\r\n" in raw or re.search(rb"\\[ \t]+\r?\n", raw):
+        # continuation lines: join them, keeping the line numbers of the others for messages
+        raw = re.sub(rb"\\[ \t]*(\r?\n)", b" ", raw)
+    if b"#" in raw:
+        raw = re.sub(rb"#[^\n]*", b"", raw)
+    buf, starts, ends = _line_table(raw)
+    if len(raw) and (raw[:1] in b" \t" or b"\n " in raw or b"\n\t" in raw):
+        lines = [ln.lstrip() for ln in raw.split(b"\n")]   # indented keywords (rare): rebuild the text
+        raw = b"\n".join(lines)
+        buf, starts, ends = _line_table(raw)
+    safe = np.minimum(starts + 1, max(len(buf) - 1, 0))
+    c0, c1 = buf[starts], np.where(starts + 1 < ends + 1, buf[safe], 10)
+    blank1 = _SPACE[c1] & (starts + 1 <= ends)
+    vi = np.flatnonzero((c0 == ord("v")) & blank1)
+    fi = np.flatnonzero((c0 == ord("f")) & blank1)
+    vline, fline = vi + 1, fi + 1
+    V = _coordinate_block(path, _gather_lines(raw, starts, ends, vi), vline, "vertex", b"v")
+    if not len(fi):
         return V, np.zeros(0, np.int64), np.zeros(0, np.int64), fline
-    flines = [lines[k] for k in fi]
-    block = b"\n".join(flines)
-    ntok = _tokens_per_line(block, len(flines)) - 1
-    body = re.sub(rb"(?m)^[ \t]*f", b"", block)
-    if b"/" in body:
-        body = re.sub(rb"/\S*", b"", body)
-    vals = _numbers(body)
-    if vals is None or len(vals) != ntok.sum() or (len(vals) and not (vals == np.round(vals)).all()):
+    block = _gather_lines(raw, starts, ends, fi).replace(b"f", b" ")
+    ntok = _tokens_per_line(block, len(fi))
+    if b"/" in block:  # v/vt/vn corners: keep the vertex index
+        block = re.sub(rb"/\S*", b"", block)
+    vals = _numbers(block, np.int64)
+    if vals is None or len(vals) != ntok.sum():
+        flines = [raw[s:e] for s, e in zip(starts[fi].tolist(), ends[fi].tolist())]
         for k, ln in enumerate(flines):  # slow path: name the first bad line
             try:
                 [int(x.split(b"/")[0]) for x in ln.split()[1:]]
@@ -333,10 +348,7 @@ def _read_obj(path, raw):
                 got = b" ".join(ln.split()[1:]).decode("ascii", "replace")
                 raise MeshError(f"{path}, line {fline[k]}: cannot read the face indices {got!r}") from None
         raise MeshError(f"{path}: cannot read the face indices")
-    if len(vals) and np.abs(vals).max() > 2**62:
-        k = int(np.searchsorted(np.cumsum(ntok), np.flatnonzero(np.abs(vals) > 2**62)[0], side="right"))
-        raise MeshError(f"{path}, line {fline[k]}: face refers to a vertex that does not exist (the file has {len(V)} vertices)")
-    flat = vals.astype(np.int64)
+    flat = vals
     zero = flat == 0
     if zero.any():
         k = int(np.searchsorted(np.cumsum(ntok), np.flatnonzero(zero)[0], side="right"))
@@ -350,20 +362,44 @@ def _read_obj(path, raw):
     return V, flat, ntok, fline
 
 
+def _coordinate_block(path, block, lineno, what, keyword=b"", ncols=3):
+    """(n, ncols) float64 from a block of n lines, each an optional keyword then at least ncols numbers."""
+    n = len(lineno)
+    if n == 0:
+        return np.zeros((0, ncols))
+    if keyword:
+        block = block.replace(keyword, b" " * len(keyword))
+    ntok = _tokens_per_line(block, n)
+    vals = _numbers(block) if ntok.min() >= ncols else None
+    if vals is not None and len(vals) == ntok.sum():
+        if (ntok == ncols).all():
+            return vals.reshape(n, ncols)
+        start = np.cumsum(ntok) - ntok
+        return vals[start[:, None] + np.arange(ncols)]
+    rows = [ln.split() for ln in block.split(b"\n")[:n]]   # slow path, only to name the first bad line
+    err = _bad_line(path, rows, lineno, what, ncols)
+    if err is None:  # every line's first ncols tokens are numbers: the extra tokens were not
+        return np.array([[float(x) for x in r[:ncols]] for r in rows]).reshape(n, ncols)
+    raise err
+
+
 def _read_off(path, raw):
-    lines = _lines(raw)
-    k0 = next((k for k, ln in enumerate(lines) if ln.strip()), None)
-    if k0 is None or not lines[k0].split()[0].upper().endswith(b"OFF"):
-        raise MeshError(f"{path}, line {k0 + 1 if k0 is not None else 1}: an OFF file must start with 'OFF'")
-    head = lines[k0].split()
-    counts = head[1:]
-    pos = k0 + 1
+    raw = _uncomment(raw)
+    buf, starts, ends = _line_table(raw)
+    ntok_all = _tokens_per_line(raw if raw.endswith(b"\n") else raw + b"\n", len(starts))
+    rest = np.flatnonzero(ntok_all > 0)   # the non-blank lines
+    line = lambda k: raw[starts[k]:ends[k]]  # noqa: E731
+    if not len(rest) or not line(rest[0]).split()[0].upper().endswith(b"OFF"):
+        raise MeshError(f"{path}, line {rest[0] + 1 if len(rest) else 1}: an OFF file must start with 'OFF'")
+    k0 = int(rest[0])
+    counts = line(k0).split()[1:]
+    rest = rest[1:]
     if not counts:
-        k0 = next((k for k in range(pos, len(lines)) if lines[k].strip()), None)
-        if k0 is None:
+        if not len(rest):
             raise MeshError(f"{path}: truncated after the 'OFF' header (no vertex and face counts)")
-        counts = lines[k0].split()
-        pos = k0 + 1
+        k0 = int(rest[0])
+        counts = line(k0).split()
+        rest = rest[1:]
     try:
         nv, nf = int(counts[0]), int(counts[1])
         if nv < 0 or nf < 0:
@@ -371,19 +407,18 @@ def _read_off(path, raw):
     except (ValueError, IndexError):
         got = b" ".join(counts).decode("ascii", "replace")
         raise MeshError(f"{path}, line {k0 + 1}: expected the counts 'vertices faces edges'; got {got!r}") from None
-    rest = [k for k in range(pos, len(lines)) if lines[k].strip()] if nv + nf <= len(lines) else []
     if len(rest) < nv + nf:
         raise MeshError(f"{path}: truncated: the header announces {nv} vertices and {nf} faces, "
                         f"but only {len(rest)} data lines follow")
-    vk = np.array(rest[:nv], np.int64)
-    fk = np.array(rest[nv:nv + nf], np.int64)
-    V = _coordinates(path, [lines[k] for k in vk], vk + 1, "vertex")
+    vk, fk = rest[:nv], rest[nv:nv + nf]
+    V = _coordinate_block(path, _gather_lines(raw, starts, ends, vk), vk + 1, "vertex")
     if nf == 0:
         return V, np.zeros(0, np.int64), np.zeros(0, np.int64), fk + 1
-    flines = [lines[k] for k in fk]
-    block = b"\n".join(flines)
-    ntok = _tokens_per_line(block, nf)
-    vals = _numbers(block)
+    block = _gather_lines(raw, starts, ends, fk)
+    ntok = ntok_all[fk]
+    vals = _numbers(block, np.int64)          # integers parse 5x faster; float colours after a face: retry
+    if vals is None:
+        vals = _numbers(block)
     if vals is not None and len(vals) == ntok.sum():
         start = np.cumsum(ntok) - ntok
         c = vals[start]
@@ -394,13 +429,13 @@ def _read_off(path, raw):
             idx = vals[rows]
             if (idx == np.round(idx)).all() and (np.abs(idx) < 2**62).all():
                 return V, idx.astype(np.int64), c, fk + 1
-    for k, ln in zip(fk, flines):  # slow path: name the first bad line
-        t = ln.split()
+    for k in fk.tolist():  # slow path: name the first bad line
+        t = line(k).split()
         try:
             c = int(t[0])
             idx = [int(x) for x in t[1:1 + c]]
         except ValueError:
-            raise MeshError(f"{path}, line {k + 1}: cannot read the face {ln.strip().decode('ascii', 'replace')!r}") from None
+            raise MeshError(f"{path}, line {k + 1}: cannot read the face {line(k).strip().decode('ascii', 'replace')!r}") from None
         if len(idx) != c:
             raise MeshError(f"{path}, line {k + 1}: the face announces {c} vertices but lists {len(idx)}")
         if any(abs(i) >= 2**62 for i in idx):
@@ -439,15 +474,19 @@ def _read_stl(path, raw):
             raise MeshError(f"{path}: binary STL of the wrong size{solid}: the header announces {m} facets "
                             f"({84 + 50 * m} bytes) but the file has {len(raw)} bytes (truncated?)")
         raise MeshError(f"{path}: neither an ASCII STL (starts with 'solid') nor a binary STL (at least 84 bytes)")
-    lines = raw.splitlines()
-    low = [ln.lstrip().lower() for ln in lines]
-    vk = [k for k, ln in enumerate(low) if ln[:6] == b"vertex"]
-    nfacet = sum(1 for ln in low if ln[:5] == b"facet")
+    raw = raw.lower()
+    buf, starts, ends = _line_table(raw)
+    nonsp = np.flatnonzero(~_SPACE[buf])
+    at = np.searchsorted(nonsp, starts)
+    first = np.where(at < len(nonsp), nonsp[np.minimum(at, len(nonsp) - 1)], len(buf))
+    c0 = np.where(first < ends, buf[np.minimum(first, len(buf) - 1)], 0)
+    vk = np.flatnonzero(c0 == ord("v"))    # "vertex x y z" (the only keyword starting with v)
+    nfacet = int((c0 == ord("f")).sum())   # "facet normal ..." ("endfacet" starts with e)
     if len(vk) != 3 * nfacet or len(vk) % 3:
         raise MeshError(f"{path}: ASCII STL with {nfacet} facets but {len(vk)} vertex lines (expected 3 per facet; truncated?)")
     if nfacet == 0:
         raise MeshError(f"{path}: ASCII STL with 0 facets: the file has no faces")
-    P = _coordinates(path, [low[k] for k in vk], np.array(vk) + 1, "vertex", skip=1)
+    P = _coordinate_block(path, _gather_lines(raw, starts, ends, vk), vk + 1, "vertex", b"vertex")
     return P, np.arange(len(P)), np.full(nfacet, 3), None
 
 

@@ -13,8 +13,9 @@ __all__ = ["write_mesh"]
 def write_mesh(path, V, F, point_data=None, *, binary=True):
     """Write a triangle mesh; the format follows the extension (.ply, .obj, .off, .stl).
 
-    Coordinates are written exactly: binary PLY and OBJ/OFF with 17
-    significant digits read back bit-for-bit with :func:`read_mesh`; STL
+    Coordinates are written exactly: binary PLY, and OBJ/OFF/ASCII PLY with
+    the shortest decimal that rounds back to the same float64 (Python's
+    ``repr``), read back bit-for-bit with :func:`read_mesh`; STL
     stores float32 (as the format requires; ASCII STL prints those float32
     values exactly) and one copy of each corner per triangle.
 
@@ -78,16 +79,18 @@ def write_mesh(path, V, F, point_data=None, *, binary=True):
         _write_stl(path, V, F, binary)
 
 
-def _rows(prefix, A, fmt):
+def _rows(prefix, A):
+    """One text line per row: Python's shortest round-trip repr for floats (exact), plain integers."""
     p = f"{prefix} " if prefix else ""
-    return "\n".join(p + " ".join([fmt] * A.shape[1]) % tuple(r) for r in A.tolist()) + "\n"
+    line = (p + " ".join(["{!r}"] * A.shape[1])).format
+    return "\n".join(map(line, *A.T.tolist())) + "\n"
 
 
 def _write_text(path, header, vprefix, V, fprefix, F):
     with open(path, "w", encoding="ascii", newline="\n") as fh:
         fh.write(header)
-        fh.write(_rows(vprefix, V, "%.17g"))
-        fh.write(_rows(fprefix, F, "%d"))
+        fh.write(_rows(vprefix, V))
+        fh.write(_rows(fprefix, F))
 
 
 def _write_ply(path, V, F, cols, binary):
@@ -104,8 +107,8 @@ def _write_ply(path, V, F, cols, binary):
             rec["c"], rec["i"] = 3, F
             fh.write(rec.tobytes())
         else:
-            fh.write(_rows("", data, "%.17g").encode("ascii"))
-            fh.write(_rows("3", F, "%d").encode("ascii"))
+            fh.write(_rows("", data).encode("ascii"))
+            fh.write(_rows("3", F).encode("ascii"))
 
 
 def _write_stl(path, V, F, binary):
