@@ -13,7 +13,7 @@ export PYVISTA_JUPYTER_BACKEND := static
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 export PIP_DISABLE_PIP_VERSION_CHECK := 1
 
-.PHONY: book test setup setup-test vendor test-lib serve student notebooks clean freeze help
+.PHONY: book test setup setup-test vendor test-lib serve student notebooks lab clean freeze help
 
 help:
 	@echo "make book   build the book into _build/html (sets everything up first)"
@@ -21,6 +21,7 @@ help:
 	@echo "make test-lib   only the library tests and doctests (fast)"
 	@echo "make student    the student edition (no solutions) into _build/student"
 	@echo "make notebooks  .ipynb of every page, student and instructor, into _build/notebooks"
+	@echo "make lab    the student notebooks in JupyterLab (writes them first)"
 	@echo "make serve  serve _build/html on http://127.0.0.1:8000"
 	@echo "make clean  remove _build, _vendor (keeps .venv and node_modules)"
 
@@ -61,6 +62,11 @@ student: setup
 
 notebooks: setup
 	$(BIN)/python scripts/student_edition.py notebooks
+
+# the student notebooks in JupyterLab (LAB_ARGS="--no-browser --port 8888" on a server)
+lab: notebooks
+	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/jupyter lab --notebook-dir=_build/notebooks/student/book \
+	  $(if $(filter 0,$(shell id -u)),--allow-root) $(LAB_ARGS)
 
 test: setup-test
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python -m pytest
