@@ -239,19 +239,24 @@ _SPACE[[9, 10, 11, 12, 13, 32]] = True
 
 
 def _tokens_per_line(block, nlines):
-    """Whitespace-separated tokens on each of the `nlines` lines of a b"\\n"-joined block (vectorised on bytes)."""
+    """Whitespace-separated tokens on each of the `nlines` lines of a b"\\n"-joined block (vectorised on bytes).
+
+    Bytes up to 32 (space, tab, CR, LF, other controls) separate tokens:
+    no number or keyword contains one.
+    """
     if nlines == 0:
         return np.zeros(0, np.int64)
     buf = np.frombuffer(block, np.uint8)
-    sp = _SPACE[buf]
+    sp = buf <= 32
     start = ~sp
     start[1:] &= sp[:-1]
-    tok = np.flatnonzero(start)
-    before = np.searchsorted(tok, np.flatnonzero(buf == 10))   # tokens before each line end
-    ends = np.empty(nlines, np.int64)
-    ends[:len(before)] = before[:nlines]
-    ends[len(before):] = len(tok)
-    return np.diff(ends, prepend=0)
+    heads = np.zeros(nlines, np.int64)
+    nl = np.flatnonzero(buf == 10)[:nlines - 1] + 1
+    heads[1:1 + len(nl)] = nl
+    heads[1 + len(nl):] = len(buf)
+    out = np.add.reduceat(start, np.minimum(heads, len(buf) - 1), dtype=np.int64) if len(buf) else np.zeros(nlines, np.int64)
+    out[heads >= len(buf)] = 0
+    return out
 
 
 def _numbers(block, dtype=np.float64):
@@ -362,14 +367,15 @@ def _read_obj(path, raw):
     return V, flat, ntok, fline
 
 
-def _coordinate_block(path, block, lineno, what, keyword=b"", ncols=3):
+def _coordinate_block(path, block, lineno, what, keyword=b"", ncols=3, ntok=None):
     """(n, ncols) float64 from a block of n lines, each an optional keyword then at least ncols numbers."""
     n = len(lineno)
     if n == 0:
         return np.zeros((0, ncols))
     if keyword:
         block = block.replace(keyword, b" " * len(keyword))
-    ntok = _tokens_per_line(block, n)
+    if ntok is None:
+        ntok = _tokens_per_line(block, n)
     vals = _numbers(block) if ntok.min() >= ncols else None
     if vals is not None and len(vals) == ntok.sum():
         if (ntok == ncols).all():
@@ -411,7 +417,7 @@ def _read_off(path, raw):
         raise MeshError(f"{path}: truncated: the header announces {nv} vertices and {nf} faces, "
                         f"but only {len(rest)} data lines follow")
     vk, fk = rest[:nv], rest[nv:nv + nf]
-    V = _coordinate_block(path, _gather_lines(raw, starts, ends, vk), vk + 1, "vertex")
+    V = _coordinate_block(path, _gather_lines(raw, starts, ends, vk), vk + 1, "vertex", ntok=ntok_all[vk])
     if nf == 0:
         return V, np.zeros(0, np.int64), np.zeros(0, np.int64), fk + 1
     block = _gather_lines(raw, starts, ends, fk)
@@ -461,7 +467,8 @@ def _read_stl(path, raw):
             size = 84 + 50 * m
         if size <= len(raw) <= size + 2:   # up to two bytes of padding after the last facet
             rec = np.frombuffer(raw, dtype=_STL_REC, count=m, offset=84)
-            P = rec["p"].astype(np.float64)
+            with np.errstate(invalid="ignore"):   # a signalling NaN: NaN, reported below
+                P = rec["p"].astype(np.float64)
             if not np.isfinite(P).all():
                 raise MeshError(f"{path}: binary STL with non-finite coordinates in facets {_some(np.flatnonzero(~np.isfinite(P).all(axis=(1, 2))))}")
             if m == 0:
@@ -537,8 +544,9 @@ def _read_ply(path, raw):
         cols, lines = _read_ply_binary(path, body, elements, "<" if fmt == "binary_little_endian" else ">"), None
     vprops = next(e[2] for e in elements if e[0] == "vertex")
     vcols = cols["vertex"]
-    V = np.stack([np.asarray(vcols[c], dtype=np.float64) for c in "xyz"], axis=1)
-    data = {p[0]: np.asarray(vcols[p[0]], dtype=np.float64) for p in vprops if p[2] is None and p[0] not in "xyz"}
+    with np.errstate(invalid="ignore"):   # a signalling NaN in float32 data: NaN, reported by the validation
+        V = np.stack([np.asarray(vcols[c], dtype=np.float64) for c in "xyz"], axis=1)
+        data = {p[0]: np.asarray(vcols[p[0]], dtype=np.float64) for p in vprops if p[2] is None and p[0] not in "xyz"}
     flat, counts = cols["face"]
     return V, flat, counts, lines, data
 
@@ -597,8 +605,9 @@ def _read_ply_ascii(path, body, elements, first_line):
             if j == target:
                 rows = np.repeat(start + at + 1, c) + (np.arange(c.sum()) - np.repeat(np.cumsum(c) - c, c))
                 idx = vals[rows]
-                if not ((idx == np.round(idx)) & (np.abs(idx) < 2**62)).all():
-                    k = int(np.searchsorted(np.cumsum(c), np.flatnonzero(idx != np.round(idx))[0], side="right"))
+                bad = ~((idx == np.round(idx)) & (np.abs(idx) < 2**62))
+                if bad.any():
+                    k = int(np.searchsorted(np.cumsum(c), np.flatnonzero(bad)[0], side="right"))
                     raise MeshError(f"{path}, line {lineno[k]}: cannot read the face indices")
                 cols[pname] = (idx.astype(np.int64), c)
             at += 1 + c
@@ -656,6 +665,9 @@ def _ply_list_records(path, body, off, name, count, props, bo):
         what = "face" if name == "face" else "record"
         return MeshError(f"{path}: truncated in the {name} element at {what} {f} of {count}")
 
+    if count * sum(cdt.itemsize for cdt, _ in sizes) > n - off:   # even with empty lists the records do not fit
+        raise MeshError(f"{path}: truncated in the {name} element: {count} records need at least "
+                        f"{count * sum(cdt.itemsize for cdt, _ in sizes)} bytes, {max(n - off, 0)} remain")
     # the first record's list lengths
     fields, o = [], off
     for j, (cdt, idt) in enumerate(sizes):
