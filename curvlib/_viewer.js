@@ -1,6 +1,10 @@
 // curvlib mesh viewer: a small, dependency-free WebGL viewer for one coloured
-// triangle mesh. Rotate by dragging (mouse or one finger), zoom with the wheel
-// (or two fingers), double-click to reset. Reads its data from the JSON in
+// triangle mesh. It respects the page around it: rotate by dragging with the
+// mouse (or sideways with one finger: a vertical swipe scrolls the page,
+// touch-action: pan-y), rotate and pinch-zoom with two fingers; the wheel
+// zooms only with Ctrl/Cmd held (or a trackpad pinch) or after a click on the
+// view, otherwise it scrolls the page; a hint on the view says so.
+// Double-click to reset. Reads its data from the JSON in
 // <script id="curvlib-data">: base64 float32 positions and normals, uint8
 // colours, uint32 faces, a 3x3 initial rotation, and an optional colour bar.
 (function () {
@@ -77,24 +81,65 @@
   }
   var pending = false;
   function redraw() { if (!pending) { pending = true; requestAnimationFrame(function () { pending = false; draw(); }); } }
-  var last = null, pinch = null;
+  var last = null, pinch = null, active = false, downAt = null;
+  var hint = document.createElement("div");
+  hint.className = "hint";
+  hint.setAttribute("aria-hidden", "true");
+  document.body.appendChild(hint);
+  var idle = "drag to rotate \u00b7 click, or hold Ctrl/\u2318, to zoom with the wheel";
+  var hintTimer = null;
+  function say(text, ms) {
+    hint.textContent = text; hint.classList.add("show");
+    clearTimeout(hintTimer);
+    if (ms) hintTimer = setTimeout(function () { hint.textContent = active ? "wheel zooms \u00b7 click outside to release" : idle; hint.classList.toggle("show", active); }, ms);
+  }
+  hint.textContent = idle;
+  function activate(on) {
+    active = on; document.body.classList.toggle("active", on);
+    say(on ? "wheel zooms \u00b7 click outside to release" : idle, on ? 0 : 1);
+  }
   function rotateBy(dx, dy) {
     var len = Math.sqrt(dx * dx + dy * dy);
     if (len === 0) return;
     var t = len / Math.min(canvas.clientWidth, canvas.clientHeight) * Math.PI * 1.5;
     R = matmul3(axisAngle(dy / len, dx / len, 0, t), R); redraw();
   }
-  canvas.addEventListener("pointerdown", function (e) { last = [e.clientX, e.clientY]; canvas.setPointerCapture(e.pointerId); });
-  canvas.addEventListener("pointermove", function (e) {
-    if (!last || pinch) return; rotateBy(e.clientX - last[0], e.clientY - last[1]); last = [e.clientX, e.clientY];
+  // mouse and pen: drag rotates. A touch pointer only gets the sideways part of a swipe
+  // (the browser keeps vertical swipes for scrolling the page, touch-action: pan-y).
+  canvas.addEventListener("pointerdown", function (e) {
+    last = [e.clientX, e.clientY]; downAt = [e.clientX, e.clientY];
+    if (e.pointerType !== "touch") canvas.setPointerCapture(e.pointerId);
   });
-  canvas.addEventListener("pointerup", function () { last = null; });
-  canvas.addEventListener("wheel", function (e) { e.preventDefault(); zoom *= Math.exp(-e.deltaY * 0.001); zoom = Math.min(Math.max(zoom, 0.2), 20); redraw(); }, {passive: false});
-  canvas.addEventListener("touchstart", function (e) { if (e.touches.length === 2) pinch = Math.hypot(e.touches[0].clientX - e.touches[1].clientX, e.touches[0].clientY - e.touches[1].clientY); }, {passive: true});
+  canvas.addEventListener("pointermove", function (e) {
+    if (!last || pinch) return;
+    if (e.pointerType === "touch") rotateBy(e.clientX - last[0], 0); else rotateBy(e.clientX - last[0], e.clientY - last[1]);
+    last = [e.clientX, e.clientY];
+  });
+  canvas.addEventListener("pointerup", function (e) {
+    if (downAt && e.pointerType !== "touch" && Math.hypot(e.clientX - downAt[0], e.clientY - downAt[1]) < 4) activate(true);
+    last = null; downAt = null;
+  });
+  canvas.addEventListener("pointercancel", function () { last = null; downAt = null; });
+  window.addEventListener("blur", function () { if (active) activate(false); });
+  document.addEventListener("keydown", function (e) { if (e.key === "Escape" && active) activate(false); });
+  canvas.addEventListener("wheel", function (e) {
+    if (!(e.ctrlKey || e.metaKey || active)) { say("hold Ctrl/\u2318 (or click the view) to zoom with the wheel", 1500); return; }  // the page scrolls
+    e.preventDefault(); zoom *= Math.exp(-e.deltaY * (e.ctrlKey && !active ? 0.01 : 0.001)); zoom = Math.min(Math.max(zoom, 0.2), 20); redraw();
+  }, {passive: false});
+  // two fingers: move together to rotate, pinch to zoom (one finger is left to the page)
+  function two(e) {
+    var a = e.touches[0], b = e.touches[1];
+    return {d: Math.hypot(a.clientX - b.clientX, a.clientY - b.clientY), x: (a.clientX + b.clientX) / 2, y: (a.clientY + b.clientY) / 2};
+  }
+  canvas.addEventListener("touchstart", function (e) { if (e.touches.length === 2) { pinch = two(e); e.preventDefault(); } }, {passive: false});
   canvas.addEventListener("touchmove", function (e) {
-    if (e.touches.length === 2 && pinch) { var d = Math.hypot(e.touches[0].clientX - e.touches[1].clientX, e.touches[0].clientY - e.touches[1].clientY); zoom *= d / pinch; pinch = d; redraw(); }
-  }, {passive: true});
-  canvas.addEventListener("touchend", function () { pinch = null; }, {passive: true});
+    if (e.touches.length === 2 && pinch) {
+      e.preventDefault();
+      var now = two(e); zoom *= now.d / (pinch.d || now.d); zoom = Math.min(Math.max(zoom, 0.2), 20);
+      rotateBy(now.x - pinch.x, now.y - pinch.y); pinch = now; redraw();
+    }
+  }, {passive: false});
+  canvas.addEventListener("touchend", function (e) { if (e.touches.length < 2) pinch = null; }, {passive: true});
   canvas.addEventListener("dblclick", function () { R = R0.slice(); zoom = 1.0; redraw(); });
   window.addEventListener("resize", redraw);
   draw();

@@ -216,7 +216,10 @@ _PAGE = """<!DOCTYPE html>
 <title>{title}</title>
 <style>
 html, body {{ margin: 0; height: 100%; background: #fff; font: 12px sans-serif; color: #222; overflow: hidden; }}
-#view {{ width: 100%; height: 100%; display: block; touch-action: none; cursor: grab; }}
+#view {{ width: 100%; height: 100%; display: block; touch-action: pan-y; cursor: grab; }}
+.hint {{ position: absolute; top: 6px; left: 50%; transform: translateX(-50%); max-width: 90%; padding: 2px 8px; border-radius: 3px; background: rgba(255,255,255,.85); color: #444; font-size: 11px; text-align: center; pointer-events: none; opacity: .75; transition: opacity .3s; }}
+.hint.show, body.active .hint {{ opacity: 1; background: #333; color: #fff; }}
+body.active #view {{ outline: 2px solid #4a7bd0; outline-offset: -2px; }}
 .bar {{ position: absolute; left: 50%; transform: translateX(-50%); bottom: 8px; width: min(60%, 320px); text-align: center; pointer-events: none; }}
 .bar .ramp {{ height: 10px; border: 1px solid #999; background: linear-gradient(to right, {stops}); }}
 .bar .ticks {{ display: flex; justify-content: space-between; }}
