@@ -61,9 +61,8 @@ def test_coefficients_are_K_and_laplace_beltrami_of_K():
 
 
 def test_negative_curvature_point_has_circumference_above_2_pi_r():
-    K = BUMPY.K.subs({x: P[0], y: P[1]})
-    assert K < 0
     C, _ = geodesic_circle_at(BUMPY, P, r, 5)
+    assert C.coeff(r, 3) > 0                    # -pi K / 3 > 0: K < 0 at P (K itself is checked above)
     shot = shoot_geodesic_circle(BUMPY, [float(c) for c in P], RADII)
     assert np.all(shot.C > 2 * np.pi * RADII) and np.all(_at(C, RADII) > 2 * np.pi * RADII)
 

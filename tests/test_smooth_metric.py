@@ -45,7 +45,7 @@ def test_equals_det_of_shape_operator_on_catalogue_surfaces(S):
 
 def test_non_orthogonal_graph_without_symmetry():
     """z = f(x, y) with no symmetry: F = f_x f_y != 0; Brioschi equals det(I^-1 II) at random points."""
-    f = x ** 2 / 3 + x * y / 5 - y ** 2 + x ** 3 / 7 + x * y ** 2 / 2 + sp.sin(y) / 4
+    f = x ** 2 / 3 + x * y / 5 - y ** 2 + x ** 3 / 7 + x * y ** 2 / 2 - y ** 3 / 4
     S = graph(f, x, y)
     assert S.I[0, 1] != 0
     KB = sp.lambdify((x, y), gaussian_curvature_from_metric(*metric_of(S)))
