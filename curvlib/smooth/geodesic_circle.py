@@ -4,11 +4,15 @@ The limits are the Bertrand–Diquet–Puiseux theorem (1848): with ``C(r)`` and
 ``A(r)`` the circumference and area of the geodesic circle of radius r
 about a point of Gaussian curvature K,
 
-``C(r) = 2 pi r - pi K r^3 / 3 + O(r^4)``,  ``A(r) = pi r^2 - pi K r^4 / 12 + O(r^5)``.
+``C(r) = 2 pi r - pi K r^3 / 3 + O(r^5)``,  ``A(r) = pi r^2 - pi K r^4 / 12 + O(r^6)``
+
+on every smooth surface (the r^4 term of C and the r^5 term of A vanish;
+:func:`~curvlib.smooth.geodesic_circle_at` gives the next terms).
 
 In geodesic polar coordinates ``(r, theta)`` the metric is
-``dr^2 + G(r, theta) dtheta^2`` and ``sqrt(G)`` solves the Jacobi equation
-``(sqrt G)'' + K sqrt(G) = 0`` with ``sqrt(G)(0) = 0``, ``(sqrt G)'(0) = 1``;
+``dr^2 + G(r, theta) dtheta^2`` and, along each geodesic from the centre,
+``sqrt(G)`` solves the Jacobi equation ``(sqrt G)'' + K sqrt(G) = 0`` with
+``sqrt(G)(0) = 0``, ``(sqrt G)'(0) = 1``;
 :func:`jacobi_series` solves it as a power series along one geodesic.
 :func:`geodesic_circle_series` turns that into C and A when K depends on
 the distance from the centre only (a rotationally symmetric surface about

@@ -128,7 +128,7 @@ def _to_sympy(c):
     if isinstance(c, Fraction):
         return sp.Rational(c.numerator, c.denominator)
     if isinstance(c, float):
-        return sp.Float(c)
+        return sp.Integer(int(c)) if c.is_integer() else sp.Float(c)
     return sp.simplify(c)
 
 
