@@ -189,6 +189,19 @@ def _stl_binary(truncate=0):
     return data[:len(data) - truncate] if truncate else data
 
 
+def _ply_binary_props():
+    """A binary PLY as PyMeshLab saves it: colours and quality after the index list."""
+    V, F = _tetrahedron()
+    head = ("ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+            "property float z\nproperty float quality\nelement face 4\nproperty list uchar int vertex_indices\n"
+            "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty float quality\nend_header\n").encode()
+    vrec = np.zeros(4, np.dtype([("p", "<f4", 3), ("q", "<f4")]))
+    vrec["p"] = V
+    frec = np.zeros(4, np.dtype([("c", "u1"), ("i", "<i4", 3), ("rgb", "u1", 3), ("q", "<f4")]))
+    frec["c"], frec["i"], frec["rgb"] = 3, F, 200
+    return head + vrec.tobytes() + frec.tobytes()
+
+
 def _stl_ascii(nfacets=4):
     V, F = _tetrahedron()
     out = ["solid t"]
@@ -208,6 +221,8 @@ def file_cases(folder):
         ("OBJ with only comments", "OBJ", "comments.obj", "# nothing\n# here\n", False),
         ("OBJ with a quad and a triangle", "OBJ", "polys.obj", _OBJ + "f 1 2 3 4\nf 2 1 5\n", True),
         ("OBJ with v/vt/vn faces and negative indices", "OBJ", "slashes.obj", _OBJ + "f -5/1/1 -4/2/2 -1/3/3\n", True),
+        ("OBJ with trailing comments, Latin-1 bytes, a continuation", "OBJ", "real.obj",
+         ("# caf\xe9\n" + _OBJ + "g top\nusemtl m\nf 1 2 5 # side\nf 2 3 \\\n 5\n").encode("latin-1"), True),
         ("OBJ face index out of range", "OBJ", "range.obj", _OBJ + "f 1 2 9\n", False),
         ("OBJ truncated vertex line", "OBJ", "short.obj", "v 0 0 0\nv 1 0\nv 0 1 0\nf 1 2 3\n", False),
         ("OBJ with text as coordinates", "OBJ", "text.obj", "v 0 0 zero\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", False),
@@ -230,11 +245,13 @@ def file_cases(folder):
          _ply_ascii(faces="4 0 1 2 3\n3 0 2 4\n", nf=2, verts="0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 2 0\n", nv=5), True),
         ("PLY binary tetrahedron", "PLY", "bin.ply", _ply_binary(), True),
         ("PLY binary truncated", "PLY", "bintrunc.ply", _ply_binary(truncate=7), False),
+        ("PLY binary with face colours and quality", "PLY", "props.ply", _ply_binary_props(), True),
         ("PLY index out of range", "PLY", "range.ply", _ply_ascii(faces="3 0 1 7\n3 0 3 1\n3 0 2 3\n3 1 3 2\n"), False),
         ("PLY with NaN coordinates", "PLY", "nan.ply", _ply_ascii(verts="1 1 1\n1 -1 nan\n-1 1 -1\n-1 -1 1\n"), False),
         ("empty STL", "STL", "empty.stl", "", False),
         ("STL binary tetrahedron", "STL", "bin.stl", _stl_binary(), True),
         ("STL binary truncated", "STL", "bintrunc.stl", _stl_binary(truncate=10), False),
+        ("STL binary with 2 padding bytes", "STL", "padded.stl", _stl_binary() + b"\0\0", True),
         ("STL ascii tetrahedron", "STL", "ascii.stl", _stl_ascii(), True),
         ("STL ascii truncated", "STL", "asciitrunc.stl", _stl_ascii()[:-60], False),
         ("STL too short for binary", "STL", "short.stl", b"\0" * 40, False),

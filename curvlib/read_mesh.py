@@ -127,6 +127,20 @@ def read_mesh(path, *, point_data=False, merge=True, return_info=False):
     --------
     write_mesh, as_mesh, merge_vertices, clean_mesh
 
+    Notes
+    -----
+    Why curvlib parses these formats itself rather than through trimesh,
+    PyVista or meshio: measured on one machine in one run
+    (``benchmarks/io_benchmark.py``, results in ``benchmarks/io_results.md``),
+    these block parsers read every format faster than trimesh does, and
+    binary PLY faster than libigl; VTK (PyVista) is faster on OBJ text but
+    is a large optional dependency, does not read OFF, and returns an OBJ
+    whose face refers to a vertex that does not exist as a mesh with a cell
+    pointing past its points, without a word, where curvlib names the file
+    and the line. Variable-length binary PLY records (polygons of mixed sizes)
+    are the one place where a loop over records remains: nothing locates
+    record k without reading every count before it.
+
     Examples
     --------
     >>> import pathlib, tempfile, curvlib
@@ -572,7 +586,9 @@ def _read_ply_ascii(path, body, elements, first_line):
             continue
         block = b"\n".join(chunk)
         ntok = _tokens_per_line(block, count)
-        vals = _numbers(block) if count else np.zeros(0)
+        vals = (_numbers(block, np.int64) if name == "face" else None) if count else np.zeros(0)
+        if vals is None or len(vals) != ntok.sum():   # integers parse 5x faster; floats (colours, quality) retried
+            vals = _numbers(block)
         if vals is None or len(vals) != ntok.sum():
             for k, ln in enumerate(chunk):  # slow path: name the first bad line
                 try:
