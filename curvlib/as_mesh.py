@@ -143,7 +143,8 @@ def _finish(V, flat, counts, what, clean, merge):
         if dropped:
             lost = np.ones(len(counts), bool)
             lost[kept] = False
-            warnings.warn(f"{what}: dropped {dropped} face{'s' if dropped > 1 else ''} that list a vertex twice "
+            faces = "faces that list" if dropped > 1 else "face that lists"
+            warnings.warn(f"{what}: dropped {dropped} {faces} a vertex twice "
                           f"(the first: face {int(np.flatnonzero(lost)[0])})", MeshWarning, stacklevel=4)
         counts = counts2
     T, _ = triangulate_polygons(V, flat, counts)

@@ -221,7 +221,8 @@ def _finish(path, V, flat, counts, lines, data, merge, stl=False):
         parts = []
         if dropped:
             k = int(np.flatnonzero(lost)[0])
-            msg = f"dropped {dropped} face{'s' if dropped > 1 else ''} that list a vertex twice (the first: {_where(k, lines)})"
+            faces = "faces that list" if dropped > 1 else "face that lists"
+            msg = f"dropped {dropped} {faces} a vertex twice (the first: {_where(k, lines)})"
             if stl:
                 msg = (f"dropped {dropped} facet{'s' if dropped > 1 else ''} with two corners at the same point "
                        f"(the first: facet {k})")
@@ -236,7 +237,7 @@ def _finish(path, V, flat, counts, lines, data, merge, stl=False):
             parts.append(f"removed a repeated corner from {int(shortened.sum())} polygon(s) (the first: {_where(k, lines)})")
         warnings.warn(f"{path}: " + "; ".join(parts), MeshWarning, stacklevel=3)
     if len(counts2) == 0:
-        raise MeshError(f"{path}: the file has no faces left after dropping the {dropped} that list a vertex twice")
+        raise MeshError(f"{path}: the file has no faces left after dropping {dropped} that repeat a vertex")
     T, _ = triangulate_polygons(V, flat2, counts2)
     try:
         V, F = check_mesh(V, T)

@@ -101,7 +101,7 @@ def test_trimesh_split_vertices_welded_and_repeats_dropped():
     assert len(V) == len(s.V)
     np.testing.assert_array_equal(V[F], s.V[s.F])
     bad = trimesh.Trimesh(s.V, np.r_[s.F, [[1, 1, 2]]], process=False)
-    with pytest.warns(curvlib.MeshWarning, match=r"Trimesh: dropped 1 face that list a vertex twice \(the first: face 80\)"):
+    with pytest.warns(curvlib.MeshWarning, match=r"Trimesh: dropped 1 face that lists a vertex twice \(the first: face 80\)"):
         V, F = curvlib.as_mesh(bad)
     np.testing.assert_array_equal(F, s.F)
 

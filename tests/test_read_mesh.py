@@ -153,8 +153,8 @@ def test_error_index_out_of_range(tmp_path):
 
 def test_only_faces_repeating_a_vertex_is_no_faces_left(tmp_path):
     (tmp_path / "b.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2\n")
-    with pytest.warns(curvlib.MeshWarning, match=r"b\.obj: dropped 1 face that list a vertex twice \(the first: face 0, line 4\)"):
-        _err(tmp_path / "b.obj", r"b\.obj: the file has no faces left after dropping the 1 that list a vertex twice")
+    with pytest.warns(curvlib.MeshWarning, match=r"b\.obj: dropped 1 face that lists a vertex twice \(the first: face 0, line 4\)"):
+        _err(tmp_path / "b.obj", r"b\.obj: the file has no faces left after dropping 1 that repeat a vertex")
 
 
 def test_error_off_header_and_truncation(tmp_path):
@@ -410,7 +410,7 @@ def test_binary_ply_and_stl_follow_the_same_rule(tmp_path):
     rec["c"], rec["i"] = 3, [[1, 1, 2]]
     split = len(raw) - 13 * 2
     (tmp_path / "r.ply").write_bytes(raw[:split] + rec.tobytes() + raw[split:])
-    with pytest.warns(curvlib.MeshWarning, match=r"r\.ply: dropped 1 face that list a vertex twice \(the first: face 2\)"):
+    with pytest.warns(curvlib.MeshWarning, match=r"r\.ply: dropped 1 face that lists a vertex twice \(the first: face 2\)"):
         _, F2 = curvlib.read_mesh(tmp_path / "r.ply")
     np.testing.assert_array_equal(F2, F)
     P = V[Fr].astype(np.float32)
