@@ -7,6 +7,7 @@ notebooks copied into an empty folder run top to bottom in a fresh kernel.
 """
 
 import importlib.util
+import json
 import os
 import pathlib
 import re
@@ -225,3 +226,36 @@ def test_student_notebook_with_a_3d_view_embeds_it(student_root, tmp_path):
     html = "".join(c for c in (_outputs(cell) for cell in nb.cells) if "curvlib-3d" in c)
     assert "srcdoc=" in html and 'src="../views/' not in html
     assert sorted(p.name for p in path.parent.iterdir()) == [path.name]   # nothing written beside it
+
+
+def test_every_page_offers_its_notebook_for_download(tmp_path):
+    """book/_ext/curvlib_book.py writes the page's notebook into the HTML output, lists it first in the
+    download menu and carries it inside the page (a page on file:// may not download a file beside it)."""
+    spec = importlib.util.spec_from_file_location("curvlib_book", ROOT / "book" / "_ext" / "curvlib_book.py")
+    ext = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(ext)
+
+    class Env:
+        def doc2path(self, docname):
+            return str(ROOT / f"{docname}.md")
+
+    class App:
+        srcdir, outdir, env = str(ROOT), str(tmp_path / "html"), Env()
+        builder = type("Builder", (), {"format": "html"})()
+
+    menu = {"type": "group", "label": "download-buttons",
+            "buttons": [{"type": "link", "url": "../_sources/book/exercises.md", "label": "download-source-button"}]}
+    context = {"header_buttons": [menu], "body": "<p>page</p>",
+               "pathto": lambda target, resource=0: "../" + target}
+    ext._notebook_download(App(), "book/exercises", "page.html", context, doctree=object())
+    first = menu["buttons"][0]
+    assert first["label"] == "download-ipynb-button" and first["url"] == "../_notebooks/book/exercises.ipynb"
+    written = json.loads((tmp_path / "html" / "_notebooks" / "book" / "exercises.ipynb").read_text())
+    assert "curvlib-setup" in written["cells"][1]["metadata"]["tags"]
+    inline = re.search(r'<script type="application/json" id="curvlib-notebook" data-name="exercises.ipynb">(.*?)</script>',
+                       context["body"], re.S)
+    import nbformat
+
+    carried = nbformat.reads(inline.group(1), as_version=4)
+    nbformat.validate(carried)
+    assert carried == nbformat.reads(json.dumps(written), as_version=4)

@@ -32,12 +32,13 @@
   macros defined, a setup cell, exercise stubs and check cells) and written
   to ``_notebooks/<page>.ipynb`` in the HTML output. The student edition is
   built from stripped sources, so its menu offers the student notebook. The
-  link is a plain ``<a download>`` to a relative file
-  (book/_static/curvlib-download.js adds the attribute), which works from
-  file://.
+  link points at that file; since a page on file:// may not download a
+  file beside it, the notebook also travels inside the page and
+  book/_static/curvlib-download.js hands it over as a same-origin blob.
 """
 
 
+import json
 import os
 import pathlib
 import re
@@ -133,6 +134,12 @@ def _notebook_download(app, pagename, templatename, context, doctree):
     nb = module.page_to_notebook(source, book, repository_url=module.repository_url(), executed=executed)
     target = pathlib.Path(app.outdir) / "_notebooks" / f"{pagename}.ipynb"
     module.write_notebook(nb, target)
+    # a page on file:// may not download a file beside it (another origin for the browser): the notebook
+    # also travels inside the page, and curvlib-download.js offers it as a same-origin blob
+    inline = json.dumps(nb, ensure_ascii=False).replace("</", "<\\/")
+    context["body"] = context.get("body", "") + (
+        f'<script type="application/json" id="curvlib-notebook" data-name="{pathlib.PurePosixPath(pagename).name}.ipynb">'
+        f"{inline}</script>")
     url = context["pathto"](f"_notebooks/{pagename}.ipynb", 1)
     for group in context.get("header_buttons", []):
         if group.get("label") != "download-buttons":

@@ -70,3 +70,17 @@ def test_student_html_and_notebooks_have_no_solution_text(built_book, student_bu
         assert not leaked_html, f"{page}: solution text in the student HTML: {leaked_html[:3]}"
         assert not leaked_nb, f"{page}: solution text in the student notebook: {leaked_nb[:3]}"
         assert any(json.dumps(l)[1:-1] in nb_teacher for l in needles), f"{page}: instructor notebook lacks solutions"
+
+
+def test_student_edition_has_no_instructors_page(built_book, student_build):
+    """Not in the HTML, not in the search index, not among the notebooks (the reader edition has it)."""
+    html_dir, nb_dir = student_build
+    assert (built_book / "book" / "instructors.html").exists()
+    assert '"book/instructors"' in (built_book / "searchindex.js").read_text()
+    assert not (html_dir / "book" / "instructors.html").exists()
+    assert '"book/instructors"' not in (html_dir / "searchindex.js").read_text()
+    assert not (nb_dir / "student" / "book" / "instructors.ipynb").exists()
+    assert not (html_dir / "_notebooks" / "book" / "instructors.ipynb").exists()
+    assert (nb_dir / "instructor" / "book" / "instructors.ipynb").exists()
+    for page in html_dir.glob("book/*.html"):
+        assert "instructors.html" not in page.read_text(), f"{page.name} links to the instructors' page"
