@@ -4,6 +4,7 @@ parts:
   - caption: Reading this companion
     chapters:
       - file: book/conventions
+      - file: book/errata
   - caption: Smooth surfaces (§5.1–§5.5)
     chapters:
       - file: book/thinking-about-curvature
