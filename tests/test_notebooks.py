@@ -89,13 +89,17 @@ def test_roles_and_directives_become_links_and_quotes(book):
 
 
 def test_glued_values_fill_the_prose(book, tmp_path):
-    """With myst-nb's executed copy of a page, {glue:text} shows the value the book computed."""
+    """With the glue data of myst-nb's execution of a page, {glue:text} shows the value the book computed."""
     page = tmp_path / "book" / "glued.md"
     page.parent.mkdir()
     page.write_text("---\njupytext:\n  text_representation:\n    format_name: myst\n---\n# T\n\n"
                     "The radius is {glue:text}`radius:.2f` and {glue:text}`missing`.\n")
-    executed = {"cells": [{"outputs": [{"output_type": "display_data", "metadata": {"scrapbook": {"name": "radius"}},
-                                        "data": {"application/papermill.record/text/plain": "0.44721"}}]}]}
+    glue = tmp_path / "_build" / "jupyter_execute" / "book" / "glued.glue.json"   # myst-nb's layout and format
+    glue.parent.mkdir(parents=True)
+    glue.write_text(json.dumps({"radius": {
+        "output_type": "display_data", "data": {"text/plain": "0.44721"},
+        "metadata": {"scrapbook": {"name": "radius", "mime_prefix": "application/papermill.record/"}}}}))
+    executed = curvlib_notebook.executed_copy(page, [tmp_path / "nothing", tmp_path / "_build"])
     nb = curvlib_notebook.page_to_notebook(page, book, executed=executed)
     text = "\n".join(_markdown(nb))
     assert "The radius is 0.45 and `missing` (computed in the notebook)." in text

@@ -150,8 +150,8 @@ def _directive_title(name, arg):
 def page_to_notebook(path, book, *, repository_url=None, executed=None):
     """The notebook of one MyST page (see the module docstring); returns an nbformat notebook.
 
-    `executed` is an optional executed notebook of the same page (myst-nb's
-    ``jupyter_execute`` copy) whose glued values replace ``{glue:text}`` roles.
+    `executed` is an optional executed notebook of the same page (see
+    :func:`executed_copy`) whose glued values replace ``{glue:text}`` roles.
     """
     import jupytext
 
@@ -477,14 +477,22 @@ def _quote(lines):
 
 
 def executed_copy(page, outdirs):
-    """myst-nb's executed copy of a page (``jupyter_execute/book/<page>.ipynb``) in one of `outdirs`, or None."""
+    """The glued outputs of a page's execution by myst-nb, as a notebook, or None.
+
+    myst-nb moves them out of the executed notebook into
+    ``jupyter_execute/book/<page>.glue.json`` (key -> output); the first of
+    `outdirs` (build folders, e.g. ``_build``) that has one is used.
+    """
     for folder in outdirs:
-        p = pathlib.Path(folder) / "jupyter_execute" / "book" / f"{pathlib.Path(page).stem}.ipynb"
+        p = pathlib.Path(folder) / "jupyter_execute" / "book" / f"{pathlib.Path(page).stem}.glue.json"
         if p.exists():
             try:
-                return json.loads(p.read_text())
+                glued = json.loads(p.read_text())
             except ValueError:
                 return None
+            outputs = [dict(out, metadata=dict(out.get("metadata", {}), scrapbook={"name": key}))
+                       for key, out in glued.items()]
+            return {"cells": [{"cell_type": "code", "outputs": outputs}]}
     return None
 
 
