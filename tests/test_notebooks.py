@@ -167,7 +167,7 @@ def _execute(nb_path):
 
 
 def _outputs(cell):
-    return "".join("".join(o.get("text", "")) + "".join(o.get("data", {}).get("text/html", "")) for o in cell.outputs)
+    return "".join("".join(o.get("text", "")) + "".join(o.get("data", {}).get("text/html", "")) for o in cell.get("outputs", []))
 
 
 def _copy_out(student_root, tmp_path, page):
@@ -225,9 +225,8 @@ def test_student_notebook_with_a_solution_passes_its_check(student_root, tmp_pat
 def test_student_notebook_with_a_3d_view_embeds_it(student_root, tmp_path):
     path = _copy_out(student_root, tmp_path, "gaussian-curvature")
     nb = _execute(path)
-    views = [o for c in nb.cells for o in c.get("outputs", []) if "curvlib-3d" in _outputs(c)]
-    assert views
     html = "".join(c for c in (_outputs(cell) for cell in nb.cells) if "curvlib-3d" in c)
+    assert html, "no 3D view in the outputs"
     assert "srcdoc=" in html and 'src="../views/' not in html
     assert sorted(p.name for p in path.parent.iterdir()) == [path.name]   # nothing written beside it
 
