@@ -269,8 +269,14 @@ def _tokens_per_line(block, nlines):
     nl = np.flatnonzero(buf == 10)[:nlines - 1] + 1
     heads[1:1 + len(nl)] = nl
     heads[1 + len(nl):] = len(buf)
-    out = np.add.reduceat(start, np.minimum(heads, len(buf) - 1), dtype=np.int64) if len(buf) else np.zeros(nlines, np.int64)
+    if not len(buf):
+        return np.zeros(nlines, np.int64)
+    # byte sums (a line of 256 tokens or more has at least 511 bytes: those few are counted again exactly)
+    out = np.add.reduceat(start.view(np.uint8), np.minimum(heads, len(buf) - 1)).astype(np.int64)
     out[heads >= len(buf)] = 0
+    long = np.flatnonzero(np.diff(heads, append=len(buf)) >= 511)
+    for k in long.tolist():
+        out[k] = len(block[heads[k]:heads[k + 1] if k + 1 < nlines else len(buf)].split(b"\n", 1)[0].split())
     return out
 
 

@@ -501,3 +501,14 @@ def test_command_line_reports_dropped_faces_in_one_line(tmp_path):
     assert r.returncode == 0, r.stderr
     assert "python -m curvlib: warning: " in r.stderr and "dropped 2 faces that list a vertex twice" in r.stderr
     assert "Traceback" not in r.stderr and "4 vertices, 4 faces" in r.stdout
+
+
+def test_polygon_of_300_corners(tmp_path):
+    """More than 255 tokens on one line (the token counter sums bytes, long lines are recounted)."""
+    t = 2 * np.pi * np.arange(300) / 300
+    V = np.c_[np.cos(t), np.sin(t), np.zeros(300)]
+    path = tmp_path / "disk.obj"
+    path.write_text("".join(f"v {x!r} {y!r} 0\n" for x, y in V[:, :2].tolist()) + "f " + " ".join(map(str, range(1, 301))) + "\n")
+    _, F = curvlib.read_mesh(path)
+    assert len(F) == 298 and (F[:, 0] == 0).all()     # convex: the fan from the first corner
+    _polygon_checks(V, np.arange(300), F)
