@@ -99,7 +99,7 @@ def _from_polygons(V, F, what, clean, merge):
         arr = np.asarray(F)
     except ValueError:
         arr = None  # ragged: polygons of different sizes
-    if arr is not None and arr.dtype != object and arr.ndim == 2 and arr.shape[1] >= 3 and np.issubdtype(arr.dtype, np.integer):
+    if arr is not None and arr.dtype != object and arr.ndim == 2 and arr.shape[1] > 3 and np.issubdtype(arr.dtype, np.integer):
         flat, counts = arr.ravel(), np.full(len(arr), arr.shape[1])
     elif arr is None or arr.dtype == object or (arr.ndim == 2 and arr.shape[1] > 3):
         polys = [np.asarray(p).ravel() for p in F]
@@ -114,8 +114,13 @@ def _from_polygons(V, F, what, clean, merge):
         return _clean_triangles(V, F, what, clean, merge) if (clean or merge) else check_mesh(V, F)
     V = _check_vertices(V)
     flat = np.asarray(flat, dtype=np.int64)
-    if len(flat) and (flat.min() < 0 or flat.max() >= len(V)):
-        return check_mesh(V, flat[:3 * (len(flat) // 3)].reshape(-1, 3) if len(flat) >= 3 else flat)  # its message
+    bad = np.flatnonzero((flat < 0) | (flat >= len(V)))
+    if bad.size:
+        k = int(np.searchsorted(np.cumsum(counts), bad[0], side="right"))
+        i = int(flat[bad[0]])
+        raise MeshError(f"{what}: F has negative vertex indices (polygon {k})" if i < 0 else
+                        f"{what}: F references vertex {i} (polygon {k}), but V has only {len(V)} vertices "
+                        f"(valid indices 0..{len(V) - 1})")
     return _finish(V, flat, counts, what, clean, merge)
 
 

@@ -27,7 +27,7 @@ _PLY_TYPES = {
 class ReadInfo(NamedTuple):
     """What :func:`read_mesh` did to the file's mesh (``return_info=True``)."""
 
-    #: Vertices and faces (polygons) stored in the file.
+    #: Vertices and faces (polygons) stored in the file (for STL, vertices are the 3 corners of every facet).
     file_vertices: int
     file_faces: int
     #: Vertices welded into another one with exactly the same coordinates (0 with ``merge=False``).

@@ -122,3 +122,10 @@ def test_pyvista_mixed_polygons_keep_orientation():
     mesh = pv.PolyData(V, faces=np.array([4, 0, 1, 2, 3, 3, 0, 4, 2]))
     V2, F = curvlib.as_mesh(mesh)
     assert len(F) == 3 and (curvlib.face_normals(V2, F)[:, 2] > 0).all()
+
+
+def test_polygon_index_errors_name_the_polygon():
+    with pytest.raises(MeshError, match=r"\(V, F\): F references vertex 7 \(polygon 1\), but V has only 5 vertices"):
+        curvlib.as_mesh((SQUARE, [[0, 1, 2, 3], [1, 4, 2, 7]]))
+    with pytest.raises(MeshError, match=r"\(V, F\): F has negative vertex indices \(polygon 0\)"):
+        curvlib.as_mesh((SQUARE, np.array([[0, -1, 2, 3]])))
