@@ -52,12 +52,17 @@ for page in args.pages:
     shutil.copy(root / page, work / page)
 if args.student:
     sys.path.insert(0, str(root / "scripts"))
-    from student_edition import strip_solutions
+    from student_edition import INSTRUCTOR_PAGES, strip_solutions, student_toc, unlink_instructor_pages
 
+    for name in INSTRUCTOR_PAGES:  # as in `make student`: the instructors' pages are not in the edition
+        if f"book/{name}" not in names:
+            (work / "book" / f"{name}.md").unlink(missing_ok=True)
     for page in (work / "book").glob("*.md"):
-        page.write_text(strip_solutions(page.read_text())[0])
+        page.write_text(unlink_instructor_pages(strip_solutions(page.read_text())[0]))
     config["sphinx"]["config"]["hide_solutions"] = True
 toc = yaml.safe_load((root / "_toc.yml").read_text())
+if args.student:
+    toc = student_toc(toc)
 listed = {toc["root"]} | {c["file"] for part in toc.get("parts", []) for c in part.get("chapters", [])}
 new = [n for n in names if n not in listed]
 if new:
