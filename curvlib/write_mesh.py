@@ -82,7 +82,7 @@ def write_mesh(path, V, F, point_data=None, *, binary=True):
 def _rows(prefix, A):
     """One text line per row: Python's shortest round-trip repr for floats (exact), plain integers."""
     p = f"{prefix} " if prefix else ""
-    line = (p + " ".join(["{!r}"] * A.shape[1])).format
+    line = (p + " ".join(["{}" if A.dtype.kind in "iu" else "{!r}"] * A.shape[1])).format
     return "\n".join(map(line, *A.T.tolist())) + "\n"
 
 
