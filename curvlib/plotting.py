@@ -217,7 +217,7 @@ _PAGE = """<!DOCTYPE html>
 <style>
 html, body {{ margin: 0; height: 100%; background: #fff; font: 12px sans-serif; color: #222; overflow: hidden; }}
 #view {{ width: 100%; height: 100%; display: block; touch-action: pan-y; cursor: grab; }}
-.hint {{ position: absolute; top: 6px; left: 50%; transform: translateX(-50%); max-width: 90%; padding: 2px 8px; border-radius: 3px; background: rgba(255,255,255,.85); color: #444; font-size: 11px; text-align: center; pointer-events: none; opacity: .75; transition: opacity .3s; }}
+.hint {{ position: absolute; top: 6px; left: 0; right: 0; margin: 0 auto; width: fit-content; max-width: 90%; padding: 2px 8px; border-radius: 3px; background: rgba(255,255,255,.85); color: #444; font-size: 11px; text-align: center; pointer-events: none; opacity: .75; transition: opacity .3s; }}
 .hint.show, body.active .hint {{ opacity: 1; background: #333; color: #fff; }}
 body.active #view {{ outline: 2px solid #4a7bd0; outline-offset: -2px; }}
 .bar {{ position: absolute; left: 50%; transform: translateX(-50%); bottom: 8px; width: min(60%, 320px); text-align: center; pointer-events: none; }}
