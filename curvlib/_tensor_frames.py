@@ -1,8 +1,8 @@
 """Shared machinery of the curvature tensor estimators (private).
 
 Tangent frames at the vertices, closed-form eigen-decomposition of stacks of
-symmetric 2x2 tensors, lifting 2D directions back to 3D, minimal rotations of
-frames, k-ring neighbourhoods as sparse matrices, and the common result type.
+symmetric 2x2 tensors, lifting 2D directions back to 3D, k-ring
+neighbourhoods as sparse matrices, and the common result type.
 """
 
 from typing import NamedTuple
@@ -134,22 +134,6 @@ def result(kmin, kmax, dmin, dmax, valid=None):
         kmin[bad] = kmax[bad] = np.nan
         dmin[bad] = dmax[bad] = np.nan
     return Curvature(kmin * kmax, 0.5 * (kmin + kmax), kmin, kmax, dmin, dmax)
-
-
-def rotate_frames(T1, T2, N_old, N_new):
-    """Minimal rotation (about ``N_old x N_new``) of the tangent frames into the plane of N_new.
-
-    Vectorised version of trimesh2's ``rot_coord_sys``. Where the normals are
-    opposite the frames are negated.
-    """
-    ndot = np.einsum("ij,ij->i", N_old, N_new)
-    perp = N_new - ndot[:, None] * N_old
-    opposite = ndot <= -1.0 + 1e-15
-    dperp = (N_old + N_new) / np.where(opposite, 1.0, 1.0 + ndot)[:, None]
-    R1 = T1 - dperp * np.einsum("ij,ij->i", T1, perp)[:, None]
-    R2 = T2 - dperp * np.einsum("ij,ij->i", T2, perp)[:, None]
-    R1[opposite], R2[opposite] = -T1[opposite], -T2[opposite]
-    return R1, R2
 
 
 def adjacency(F, n):

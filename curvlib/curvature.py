@@ -20,11 +20,11 @@ def _from_hk(V, F, method, area="mixed"):
     from .principal_curvatures_from_hk import principal_curvatures_from_hk
 
     area = check_area(area)
-    if area in VERTEX_AREA_KINDS and len(F):
+    if area in VERTEX_AREA_KINDS:
         # the same values as the two public calls below, in one fused pass over the
-        # faces (V, F already checked by curvature())
+        # faces (V, F already checked by curvature(), so F is not empty)
         K, H = cotan_kh(V, F, area, h=method)
-    else:
+    else:   # area="voronoi", which the fused pass does not compute
         H = mean_curvature(V, F, method=method, area=area)
         K = gaussian_curvature(V, F, area=area)
     k = principal_curvatures_from_hk(H, K)

@@ -70,13 +70,9 @@ def gaussian_curvature(V, F=None, *, integrated=False, area="mixed"):
     return _gaussian_curvature(V, F, integrated, area, corners(V, F))
 
 
-def _gaussian_curvature(V, F, integrated, area, c, counts=None):
-    """:func:`gaussian_curvature` of a checked mesh from shared corners (and ``_edge_counts``)."""
-    boundary = None
-    if counts is not None:
-        E, count, _ = counts
-        boundary = np.bincount(E[count == 1].ravel(), minlength=len(V)) > 0
-    defect = _defect(_internal_angles(c).T, F, len(V), boundary)
+def _gaussian_curvature(V, F, integrated, area, c):
+    """:func:`gaussian_curvature` of a checked mesh from its corners `c` (`area` canonical if used)."""
+    defect = _defect(_internal_angles(c).T, F, len(V))
     if integrated:
         return defect
     A = dual_areas(V, F, c, len(V), area)

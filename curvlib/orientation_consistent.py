@@ -42,17 +42,6 @@ def _edge_face_pairs(F, topo=None):
     return edge, f1, i1, f2, i2, tail1 == tail2
 
 
-def _any_misoriented(F, topo):
-    """Fast yes/no of :func:`misoriented_edges` (F int64, its :func:`edges`): no sort.
-
-    A half-edge running from the smaller to the larger vertex counts +1, the
-    other way -1; an edge of two faces is misoriented iff its sum is +-2.
-    """
-    tail, head = F[:, [1, 2, 0]].ravel(), F[:, [2, 0, 1]].ravel()
-    s = np.bincount(topo.face_edge.ravel(), weights=np.where(tail < head, 1.0, -1.0), minlength=len(topo.E))
-    return bool(((topo.count == 2) & (np.abs(s) == 2)).any())
-
-
 def misoriented_edges(F):
     """Manifold edges whose two faces traverse them in the same direction.
 

@@ -95,9 +95,26 @@ def _awkward_meshes():
     yield "cap with degenerate faces", Vc, c.F
 
 
+def _rotate_frames(T1, T2, N_old, N_new):
+    """Minimal rotation (about ``N_old x N_new``) of the tangent frames into the plane of N_new.
+
+    trimesh2's ``rot_coord_sys`` on whole arrays (the blocked kernel in
+    ``curvlib._rusink_core`` does it in place); where the normals are
+    opposite the frames are negated.
+    """
+    ndot = np.einsum("ij,ij->i", N_old, N_new)
+    perp = N_new - ndot[:, None] * N_old
+    opposite = ndot <= -1.0 + 1e-15
+    dperp = (N_old + N_new) / np.where(opposite, 1.0, 1.0 + ndot)[:, None]
+    R1 = T1 - dperp * np.einsum("ij,ij->i", T1, perp)[:, None]
+    R2 = T2 - dperp * np.einsum("ij,ij->i", T2, perp)[:, None]
+    R1[opposite], R2[opposite] = -T1[opposite], -T2[opposite]
+    return R1, R2
+
+
 def _reference_rusinkiewicz(V, F, area="mixed"):
     """The estimator written out on whole arrays (the unblocked formulas of the module's history)."""
-    from curvlib._tensor_frames import principal_from_tensor, result, rotate_frames, tangent_frames
+    from curvlib._tensor_frames import principal_from_tensor, result, tangent_frames
     from curvlib.face_second_fundamental_forms import face_second_fundamental_forms
 
     n = len(V)
@@ -113,7 +130,7 @@ def _reference_rusinkiewicz(V, F, area="mixed"):
     k = np.zeros((3, n))
     for j in range(3):
         vj = F[:, j]
-        R1, R2 = rotate_frames(T1[vj], T2[vj], N[vj], nf)
+        R1, R2 = _rotate_frames(T1[vj], T2[vj], N[vj], nf)
         u1, v1 = np.einsum("ij,ij->i", R1, r.T), np.einsum("ij,ij->i", R1, r.B)
         u2, v2 = np.einsum("ij,ij->i", R2, r.T), np.einsum("ij,ij->i", R2, r.B)
         # II(R_a, R_b) for (a, b) = (1, 1), (1, 2), (2, 2)
