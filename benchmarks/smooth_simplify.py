@@ -38,7 +38,7 @@ CASES = [
 
 
 def main():
-    catalogue.sphere.__wrapped__(1).K   # warm sympy's caches and imports
+    _ = catalogue.sphere.__wrapped__(1).K   # warm sympy's caches and imports
     times = {}
     surfaces = {}
     for name, make in CASES:

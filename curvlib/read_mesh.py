@@ -607,7 +607,7 @@ def _read_ply_ascii(path, body, elements, first_line):
         start = np.cumsum(ntok) - ntok
         at = np.zeros(count, np.int64)   # the next token of every record
         cols, target = {}, _index_list(props) if name == "face" else None
-        for j, (pname, ctype, itype) in enumerate(props):
+        for j, (pname, _ctype, itype) in enumerate(props):
             short = np.flatnonzero(at >= ntok)
             if short.size:
                 k = int(short[0])

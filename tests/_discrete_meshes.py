@@ -35,7 +35,10 @@ def random_rotation(rng):
     return Q if np.linalg.det(Q) > 0 else -Q
 
 
-@pytest.fixture
-def rng():
-    """A seeded generator (the tests' own, so they do not depend on conftest)."""
+@pytest.fixture(name="rng")
+def rng_fixture():
+    """A seeded generator (the tests' own, so they do not depend on conftest).
+
+    Import it as ``rng_fixture``: pytest knows it as ``rng``, and a test's ``rng`` argument
+    then does not shadow an imported name."""
     return np.random.default_rng(5)

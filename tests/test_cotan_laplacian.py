@@ -5,7 +5,7 @@ import pytest
 import scipy.sparse as sp
 
 import curvlib
-from ._discrete_meshes import bumpy_sphere, flat_patch, random_rotation, rng, tetrahedron  # noqa: F401 (fixture)
+from ._discrete_meshes import bumpy_sphere, flat_patch, random_rotation, rng_fixture, tetrahedron  # noqa: F401 (fixture)
 
 
 def _area(V, F):

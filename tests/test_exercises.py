@@ -62,7 +62,7 @@ def my_taubin(V, F, *, sign=-1, invert=True, order=True):
     area = curvlib.face_areas(V, F)
     for v in range(len(V)):
         faces = np.flatnonzero((F == v).any(axis=1))
-        nbrs, w = {}, {}
+        w = {}
         for f in faces:
             for u in F[f]:
                 if u != v:

@@ -3,7 +3,7 @@
 import numpy as np
 
 import curvlib
-from ._discrete_meshes import random_rotation, tetrahedron, rng  # noqa: F401 (fixture)
+from ._discrete_meshes import random_rotation, tetrahedron, rng_fixture  # noqa: F401 (fixture)
 
 
 def test_one_triangle_right_hand_rule():

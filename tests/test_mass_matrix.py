@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import curvlib
-from ._discrete_meshes import bumpy_sphere, rng, tetrahedron  # noqa: F401 (fixture)
+from ._discrete_meshes import bumpy_sphere, rng_fixture, tetrahedron  # noqa: F401 (fixture)
 
 
 @pytest.mark.parametrize("kind", curvlib.VERTEX_AREA_KINDS)

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import curvlib
-from ._discrete_meshes import bumpy_sphere, flat_patch, random_rotation, rng, tetrahedron  # noqa: F401 (fixture)
+from ._discrete_meshes import bumpy_sphere, flat_patch, random_rotation, rng_fixture, tetrahedron  # noqa: F401 (fixture)
 
 METHODS = curvlib.MEAN_CURVATURE_METHODS
 EPS = np.finfo(float).eps

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import curvlib
-from ._discrete_meshes import bumpy_sphere, flat_patch, rng  # noqa: F401 (fixture)
+from ._discrete_meshes import bumpy_sphere, flat_patch, rng_fixture  # noqa: F401 (fixture)
 
 
 def _radius(Xs):

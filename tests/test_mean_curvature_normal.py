@@ -3,7 +3,7 @@
 import numpy as np
 
 import curvlib
-from ._discrete_meshes import bumpy_sphere, flat_patch, random_rotation, rng, tetrahedron  # noqa: F401 (fixture)
+from ._discrete_meshes import bumpy_sphere, flat_patch, random_rotation, rng_fixture, tetrahedron  # noqa: F401 (fixture)
 
 
 def test_equals_minus_L_V(rng):

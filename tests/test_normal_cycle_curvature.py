@@ -74,7 +74,7 @@ def _reference_normal_cycle(V, F, rings):
 def test_half_edges_equal_the_edge_formulas(rings):
     from .test_rusinkiewicz_curvature import _assert_same_curvature, _awkward_meshes
 
-    for name, V, F in _awkward_meshes():
+    for _name, V, F in _awkward_meshes():
         c = curvlib.normal_cycle_curvature(V, F, rings=rings)
         _assert_same_curvature(c, _reference_normal_cycle(V, F, rings))
 
@@ -85,7 +85,7 @@ def test_halfedge_twins():
 
     from .test_rusinkiewicz_curvature import _awkward_meshes
 
-    for name, V, F in _awkward_meshes():
+    for _name, V, F in _awkward_meshes():
         m = len(F)
         twin, lo, hi = halfedge_twins(np.ascontiguousarray(F.T), len(V))
         topo = curvlib.edges(F)
@@ -110,7 +110,7 @@ def test_rings_at_a_vertex_of_valence_255():
     """Ring neighbourhoods are sparse products that count paths: at a vertex of valence 255 a count
     reaches 256, which an 8-bit product wraps to 0 and drops. The centre of a 255-triangle fan must
     keep itself and every rim vertex in its rings, in ring_matrix and in the normal cycle's ring sums."""
-    from curvlib._ncycle_core import halfedge_twins, star_sums
+    from curvlib._ncycle_core import star_sums
     from curvlib._tensor_frames import face_star, ring_matrix
 
     k = 255

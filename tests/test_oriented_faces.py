@@ -3,7 +3,7 @@
 import numpy as np
 
 import curvlib
-from ._discrete_meshes import flat_patch, rng  # noqa: F401 (fixture)
+from ._discrete_meshes import flat_patch, rng_fixture  # noqa: F401 (fixture)
 
 
 def _scramble(F, rng):

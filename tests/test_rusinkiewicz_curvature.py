@@ -154,7 +154,7 @@ def _assert_same_curvature(c, ref, rtol=1e-9):
 
 @pytest.mark.parametrize("area", ["mixed", "barycentric", "voronoi"])
 def test_blocked_equals_plain_formulas(area):
-    for name, V, F in _awkward_meshes():
+    for _name, V, F in _awkward_meshes():
         _assert_same_curvature(curvlib.rusinkiewicz_curvature(V, F, area=area), _reference_rusinkiewicz(V, F, area))
 
 

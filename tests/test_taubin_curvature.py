@@ -1,7 +1,6 @@
 """Tests of curvlib.taubin_curvature (Taubin 1995; errata 3, 9, 10, 12)."""
 
 import numpy as np
-import pytest
 
 import curvlib
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import curvlib
-from ._discrete_meshes import bumpy_sphere, flat_patch, random_rotation, tetrahedron, rng  # noqa: F401 (fixture)
+from ._discrete_meshes import bumpy_sphere, flat_patch, random_rotation, tetrahedron, rng_fixture  # noqa: F401 (fixture)
 
 WEIGHTINGS = curvlib.VERTEX_NORMAL_WEIGHTINGS
 

@@ -16,7 +16,7 @@ import re
 import numpy as np
 import pytest
 
-from .conftest import HTML, SHOTS
+from .conftest import SHOTS
 
 pytestmark = pytest.mark.book
 
