@@ -69,7 +69,7 @@ from .mean_curvature_flow import FLOW_NORMALIZATIONS, FLOW_SCHEMES, MeanCurvatur
 # geodesic distance (§5.8 comparison formulas)
 from .heat_geodesic_distance import heat_geodesic_distance
 
-__version__ = "0.1.0"
+__version__ = "0.1.0"  # the one definition: pyproject.toml reads it (dynamic version)
 
 __all__ = [
     "MeshError", "MeshWarning", "check_mesh",

@@ -1,5 +1,6 @@
 """Tests of the command line, ``python -m curvlib`` (curvlib/__main__.py)."""
 
+import pathlib
 import subprocess
 import sys
 
@@ -65,6 +66,19 @@ def test_errors_exit_2_without_traceback(tmp_path, sphere_file, capsys):
 def test_version():
     r = _run("--version")
     assert r.returncode == 0 and r.stdout.strip() == f"curvlib {curvlib.__version__}"
+
+
+@pytest.mark.filterwarnings("ignore:Support for `\\[tool.setuptools\\]`")  # setuptools < 68 calls it beta
+def test_version_is_defined_once():
+    """pyproject.toml has no version of its own: setuptools reads curvlib.__version__."""
+    import tomllib
+
+    from setuptools.config.pyprojecttoml import read_configuration
+
+    path = pathlib.Path(curvlib.__file__).resolve().parents[1] / "pyproject.toml"
+    project = tomllib.loads(path.read_text())["project"]
+    assert "version" not in project and "version" in project["dynamic"]
+    assert read_configuration(path)["project"]["version"] == curvlib.__version__
 
 
 def test_estimator_options_are_passed(sphere_file, capsys):
