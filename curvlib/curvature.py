@@ -51,10 +51,10 @@ def _dispatch():
         "dihedral": (lambda V, F, **o: _from_hk(V, F, "dihedral", **o), ("area",)),
         "taubin": (taubin_curvature, ()),
         "rusinkiewicz": (rusinkiewicz_curvature, ("normals", "area")),
-        "quadric": (quadric_curvature, ("rings", "normals")),
+        "quadric": (quadric_curvature, ("rings", "normals", "radius")),
         "normal_cycle": (normal_cycle_curvature, ("rings",)),
         "corrected": (corrected_curvature, ("rings", "normals", "hk")),
-        "jet": (jet_curvature, ("rings", "degree", "normals")),
+        "jet": (jet_curvature, ("rings", "degree", "normals", "radius")),
     }
 
 
@@ -79,14 +79,14 @@ def curvature(V, F=None, method="rusinkiewicz", **options):
     ``"rusinkiewicz"``      Rusinkiewicz 2004 (§5.7.1), default      ``normals`` (Max), ``area``
                                                                      ("mixed")
     ``"quadric"``           height-function fit over k-rings         ``rings`` (2), ``normals``
-                                                                     (angle-weighted)
+                            (or a ball: ``radius``)                  (angle-weighted), ``radius``
     ``"normal_cycle"``      Cohen-Steiner & Morvan 2003 tensor       ``rings`` (2)
     ``"corrected"``         corrected curvature measures (2020)      ``rings`` (1), ``normals``
                                                                      (Max), ``hk`` ("measures"
                                                                      or "tensor")
     ``"jet"``               osculating-jet fit (Cazals & Pouget      ``rings`` (2), ``degree`` (3),
-                            2003) over k-rings; degree 2 is          ``normals`` (angle-weighted)
-                            "quadric"
+                            2003) over k-rings; degree 2 is          ``normals`` (angle-weighted),
+                            "quadric"                                ``radius``
     ======================  =======================================  ===============================
 
     One result, one rule: every method returns ``H = (kmin + kmax) / 2``

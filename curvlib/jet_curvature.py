@@ -3,6 +3,7 @@
 import numpy as np
 
 from ._jet_fit import DEGREES, fit_all, layout
+from ._neighbourhoods import ball_pattern, check_rings_or_radius
 from ._quadric_fit import angle_normals, face_sharing, grow
 from ._tensor_frames import check_normals, check_rings, principal_from_tensor, result, tangent_frames
 from .check_mesh import check_mesh, _mesh_arg, MeshError
@@ -18,7 +19,7 @@ def _check_degree(degree):
     return int(degree)
 
 
-def jet_curvature(V, F=None, *, rings=2, degree=3, normals=None):
+def jet_curvature(V, F=None, *, rings=None, degree=3, normals=None, radius=None):
     """Principal curvatures and directions from a fitted osculating jet (degree 2, 3 or 4).
 
     At every vertex p with unit normal n and an orthonormal tangent frame
@@ -88,6 +89,15 @@ def jet_curvature(V, F=None, *, rings=2, degree=3, normals=None):
     normals : (n, 3) float array, optional
         Vertex normals for the local frames; default angle-weighted
         (:func:`vertex_normals`).
+    radius : float, optional
+        Instead of `rings`: a metric neighbourhood, in the mesh's length
+        unit. Vertex p is fitted to every (referenced) vertex within
+        Euclidean distance `radius` of p (``scipy.spatial.cKDTree``, the
+        ball of trimesh's curvature measures), whether or not a path of
+        edges joins them: where two sheets come closer than `radius` the
+        ball holds both, use `rings` there. A ball with too few points
+        gets the same fallback as a ring neighbourhood (grown by 3 rings
+        of edges, then the second attempt and the lower degrees).
 
     Returns
     -------
@@ -98,8 +108,9 @@ def jet_curvature(V, F=None, *, rings=2, degree=3, normals=None):
     Raises
     ------
     MeshError
-        For a `rings` that is not a positive integer, a `degree` not in
-        {2, 3, 4}, malformed `normals`, or an invalid mesh
+        For a `rings` that is not a positive integer, a `radius` that is
+        not a positive finite number, both `rings` and `radius`, a `degree`
+        not in {2, 3, 4}, malformed `normals`, or an invalid mesh
         (:func:`check_mesh`).
 
     See Also
@@ -121,8 +132,13 @@ def jet_curvature(V, F=None, *, rings=2, degree=3, normals=None):
     >>> q = curvlib.quadric_curvature(s.V, s.F)
     >>> bool(np.allclose(curvlib.jet_curvature(s.V, s.F, degree=2).kmax, q.kmax, rtol=1e-9))
     True
+    >>> c = curvlib.jet_curvature(s.V, s.F, radius=0.3)     # a ball of radius 0.3 instead of rings
+    >>> bool(np.allclose(c.H, 0.5, rtol=0.01))
+    True
     """
-    rings = check_rings(rings)
+    rings, radius = check_rings_or_radius(rings, radius)
+    if radius is None:
+        rings = check_rings(rings)
     degree = _check_degree(degree)
     V, F = check_mesh(*_mesh_arg(V, F))
     n = len(V)
@@ -133,7 +149,10 @@ def jet_curvature(V, F=None, *, rings=2, degree=3, normals=None):
     T1, T2 = tangent_frames(N)
     need = layout(degree)["n"] + 1      # neighbours needed: the unknowns and one spare
     step = face_sharing(F, n)
-    R = grow(step, step, rings - 1)
+    if radius is None:
+        R = grow(step, step, rings - 1)
+    else:   # the ball about each referenced vertex
+        R = ball_pattern(V, radius, np.diff(step.indptr) > 0)
     counts = np.diff(R.indptr)
     few = np.flatnonzero(counts - 1 < need)     # counts include the vertex itself
     grown = np.zeros(n, dtype=bool)

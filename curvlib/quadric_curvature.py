@@ -2,6 +2,7 @@
 
 import numpy as np
 
+from ._neighbourhoods import ball_pattern, check_rings_or_radius
 from ._quadric_fit import angle_normals, face_sharing, fit_all, grow
 from ._tensor_frames import check_normals, check_rings, principal_from_tensor, result, tangent_frames
 from .check_mesh import check_mesh, _mesh_arg
@@ -12,7 +13,7 @@ _MIN_POINTS = 6     # neighbours needed (5 unknowns, one spare)
 _MAX_EXTRA = 3      # extra rings grown for vertices with too few neighbours
 
 
-def quadric_curvature(V, F=None, *, rings=2, normals=None):
+def quadric_curvature(V, F=None, *, rings=None, normals=None, radius=None):
     """Principal curvatures and directions from a quadric height-function fit.
 
     At every vertex p with unit normal n and an orthonormal tangent frame
@@ -58,6 +59,15 @@ def quadric_curvature(V, F=None, *, rings=2, normals=None):
     normals : (n, 3) float array, optional
         Vertex normals for the local frames; default angle-weighted
         (:func:`vertex_normals`).
+    radius : float, optional
+        Instead of `rings`: a metric neighbourhood, in the mesh's length
+        unit. Vertex p is fitted to every (referenced) vertex within
+        Euclidean distance `radius` of p (``scipy.spatial.cKDTree``, the
+        ball of trimesh's curvature measures and of PyMeshLab's
+        scale-dependent quadric fit), whether or not a path of edges joins
+        them: where two sheets come closer than `radius` the ball holds
+        both, use `rings` there. A ball with fewer than 6 points besides p
+        is grown by 3 rings of edges, as a ring neighbourhood is.
 
     Returns
     -------
@@ -68,7 +78,9 @@ def quadric_curvature(V, F=None, *, rings=2, normals=None):
     Raises
     ------
     MeshError
-        For a `rings` that is not a positive integer, or malformed `normals`.
+        For a `rings` that is not a positive integer, a `radius` that is
+        not a positive finite number, both `rings` and `radius`, or
+        malformed `normals`.
 
     References
     ----------
@@ -82,8 +94,13 @@ def quadric_curvature(V, F=None, *, rings=2, normals=None):
     >>> c = curvlib.quadric_curvature(s.V, s.F)
     >>> bool(np.allclose(c.kmin, 0.5, rtol=0.01) and np.allclose(c.kmax, 0.5, rtol=0.01))
     True
+    >>> c = curvlib.quadric_curvature(s.V, s.F, radius=0.3)   # a ball of radius 0.3 instead of rings
+    >>> bool(np.allclose(c.H, 0.5, rtol=0.01))
+    True
     """
-    rings = check_rings(rings)
+    rings, radius = check_rings_or_radius(rings, radius)
+    if radius is None:
+        rings = check_rings(rings)
     V, F = check_mesh(*_mesh_arg(V, F))
     n = len(V)
     N, h = angle_normals(V, F, normals is None)   # h: mean edge length (per face side)
@@ -92,7 +109,10 @@ def quadric_curvature(V, F=None, *, rings=2, normals=None):
         N = check_normals(normals, n)
     T1, T2 = tangent_frames(N)
     step = face_sharing(F, n)
-    R = grow(step, step, rings - 1)
+    if radius is None:
+        R = grow(step, step, rings - 1)
+    else:   # the ball about each referenced vertex
+        R = ball_pattern(V, radius, np.diff(step.indptr) > 0)
     indices = R.indices.astype(np.intp)
     starts = R.indptr[:-1].astype(np.intp)
     counts = np.diff(R.indptr).astype(np.intp)   # neighbourhood sizes, the vertex itself included

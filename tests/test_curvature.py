@@ -164,8 +164,8 @@ def test_errors():
     with pytest.raises(curvlib.MeshError, match="unknown curvature method 'libigl'; choose one of cotan, dihedral, "
                                                 "taubin, rusinkiewicz, quadric, normal_cycle, corrected"):
         curvlib.curvature(s.V, s.F, "libigl")
-    with pytest.raises(curvlib.MeshError, match="method 'quadric' does not take option.s. radius; its options are rings, normals"):
-        curvlib.curvature(s.V, s.F, "quadric", radius=2)
+    with pytest.raises(curvlib.MeshError, match="method 'quadric' does not take option.s. sigma; its options are rings, normals"):
+        curvlib.curvature(s.V, s.F, "quadric", sigma=2)
     with pytest.raises(curvlib.MeshError, match="method 'taubin' takes no options; got rings"):
         curvlib.curvature(s.V, s.F, "taubin", rings=2)
     with pytest.raises(curvlib.MeshError, match="V must have shape"):

@@ -1,0 +1,117 @@
+"""Metric-radius neighbourhoods (``radius=``) of the fitting estimators, and the ball pattern behind them."""
+
+import numpy as np
+import pytest
+
+import curvlib
+from curvlib._neighbourhoods import ball_pattern, knn_pattern
+
+FITS = [curvlib.quadric_curvature, curvlib.jet_curvature]
+
+
+def _mean_edge(s):
+    return float(np.linalg.norm(s.V[s.F] - s.V[np.roll(s.F, 1, axis=1)], axis=2).mean())
+
+
+def test_ball_pattern_is_the_brute_force_ball(rng):
+    P = rng.random((300, 3))
+    keep = rng.random(300) < 0.8
+    B = ball_pattern(P, 0.2, keep).toarray().astype(bool)
+    D = np.linalg.norm(P[:, None] - P[None], axis=2)
+    want = (D <= 0.2) & keep[:, None] & keep[None]
+    assert np.array_equal(B, want)
+    assert B[keep, keep].all() and not B[~keep].any()
+
+
+def test_knn_pattern_holds_each_point_and_its_k_nearest(rng):
+    P = rng.random((200, 3))
+    M = knn_pattern(P, 7)
+    assert np.array_equal(np.diff(M.indptr), np.full(200, 8))
+    D = np.linalg.norm(P[:, None] - P[None], axis=2)
+    want = np.argsort(D, axis=1)[:, :8]
+    for i in (0, 57, 199):   # a few rows against the brute-force sort (distinct random distances: no ties)
+        assert set(M[i].indices) == set(want[i])
+
+
+@pytest.mark.parametrize("fn", FITS)
+@pytest.mark.parametrize("bad", [0, -1.0, np.nan, np.inf, True, "1"])
+def test_bad_radius_is_a_value_error_naming_it(fn, bad):
+    s = curvlib.shapes.icosphere(2)
+    with pytest.raises(curvlib.MeshError, match="radius must be a positive finite number") as info:
+        fn(s.V, s.F, radius=bad)
+    assert isinstance(info.value, ValueError)
+
+
+@pytest.mark.parametrize("method", ["quadric", "jet"])
+def test_rings_and_radius_together_are_refused(method):
+    s = curvlib.shapes.icosphere(2)
+    with pytest.raises(curvlib.MeshError, match="give rings or radius, not both"):
+        curvlib.curvature(s.V, s.F, method=method, rings=2, radius=0.3)
+
+
+@pytest.mark.parametrize("method", ["quadric", "jet"])
+def test_curvature_passes_radius_through(method):
+    s = curvlib.shapes.torus(1.0, 0.4, 32)
+    r = 2 * _mean_edge(s)
+    a = curvlib.curvature(s.V, s.F, method=method, radius=r)
+    b = getattr(curvlib, f"{method}_curvature")(s.V, s.F, radius=r)
+    for x, y in zip(a, b):
+        assert np.array_equal(x, y, equal_nan=True)
+    assert not np.array_equal(a.H, curvlib.curvature(s.V, s.F, method=method).H)   # not the 2-ring result
+
+
+@pytest.mark.parametrize("fn", FITS)
+def test_radius_matches_ring_accuracy_and_converges_on_spheres(fn):
+    # icospheres of levels 3-5: a ball of twice the mean edge length holds ~16 vertices, the 2-ring ~19.
+    # Measured: the ball's max |H error| is 0.79-0.90 times the 2-ring's, both falling 3.9-4.1x per level
+    # (order 2 in h).
+    ring_err, ball_err = [], []
+    for level in (3, 4, 5):
+        s = curvlib.shapes.icosphere(level, radius=2.0)
+        ring_err.append(np.abs(fn(s.V, s.F).H - s.H).max())
+        ball_err.append(np.abs(fn(s.V, s.F, radius=2 * _mean_edge(s)).H - s.H).max())
+    ring_err, ball_err = np.array(ring_err), np.array(ball_err)
+    assert (ball_err <= ring_err).all(), (ball_err, ring_err)
+    assert (ball_err[:-1] / ball_err[1:] > 3.5).all(), ball_err     # order > 1.8 (h halves per level)
+
+
+@pytest.mark.parametrize("fn", FITS)
+def test_radius_converges_on_a_torus(fn):
+    # a ball of 4 mean edge lengths on tori of 48, 96, 192 major steps: measured RMS |H error| falls
+    # 4.0-4.7x per doubling (order 2; at 3 edge lengths the jet's fell only 2.7x once, from 96 to 192);
+    # the grid's spacing varies 3x between the inner and outer equator, which a fixed radius does
+    # not follow, so no comparison with rings here.
+    err = []
+    for n in (48, 96, 192):
+        s = curvlib.shapes.torus(1.0, 0.4, n)
+        c = fn(s.V, s.F, radius=4 * _mean_edge(s))
+        assert np.isfinite(c.H).all()
+        err.append(np.sqrt(np.mean((c.H - s.H) ** 2)))
+        assert np.allclose(c.K, c.kmin * c.kmax) and np.allclose(c.H, (c.kmin + c.kmax) / 2)
+    err = np.array(err)
+    assert (err[:-1] / err[1:] > 3.5).all(), err
+
+
+def test_a_ball_too_small_falls_back_like_the_rings():
+    # a radius below every edge length holds only the vertex: like a ring neighbourhood with too few
+    # points it is grown by 3 rings, so it gives the 3-ring fit (to rounding: sums in another order)
+    s = curvlib.shapes.torus(1.0, 0.4, 32)
+    tiny = 0.1 * _mean_edge(s)
+    for fn in FITS:
+        a = fn(s.V, s.F, radius=tiny)
+        b = fn(s.V, s.F, rings=3)
+        assert np.isfinite(a.H).all()
+        assert np.allclose(a.kmin, b.kmin, rtol=1e-9, atol=1e-12)
+        assert np.allclose(a.kmax, b.kmax, rtol=1e-9, atol=1e-12)
+
+
+def test_unreferenced_vertices_are_nan_and_not_neighbours():
+    s = curvlib.shapes.torus(1.0, 0.4, 32)
+    r = 2 * _mean_edge(s)
+    extra = s.V[:5] * 1.01          # unreferenced vertices right next to the surface
+    V = np.vstack([s.V, extra])
+    for fn in FITS:
+        a = fn(V, s.F, radius=r)
+        b = fn(s.V, s.F, radius=r)
+        assert np.isnan(a.H[len(s.V):]).all()
+        assert np.array_equal(a.H[:len(s.V)], b.H)
