@@ -3,8 +3,9 @@
 import numpy as np
 
 from .boundary_vertices import boundary_edge_count
+from ._corners import corners
 from .check_mesh import check_mesh
-from .internal_angles import internal_angles
+from .internal_angles import _internal_angles
 
 __all__ = ["boundary_geodesic_curvature"]
 
@@ -54,7 +55,7 @@ def boundary_geodesic_curvature(V, F):
     """
     V, F = check_mesh(V, F)
     n = len(V)
-    theta = np.bincount(F.ravel(), weights=internal_angles(V, F).ravel(), minlength=n)
+    theta = np.bincount(F.ravel(), weights=_internal_angles(corners(V, F)).T.ravel(), minlength=n)
     b = boundary_edge_count(F, n)
     kg = 2.0 * np.pi - 0.5 * np.pi * b - theta
     kg[b == 0] = 0.0

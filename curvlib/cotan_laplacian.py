@@ -76,8 +76,13 @@ def cotan_laplacian(V, F):
     (True, True)
     """
     V, F = check_mesh(V, F)
-    cot, skip = _corner_cotangents(corners(V, F))
-    return _assemble(cot.T, skip, F, len(V))
+    return _cotan_laplacian(corners(V, F), F, len(V))
+
+
+def _cotan_laplacian(c, F, n):
+    """:func:`cotan_laplacian` of a checked mesh from its corners `c` (:func:`curvlib._corners.corners`)."""
+    cot, skip = _corner_cotangents(c)
+    return _assemble(cot.T, skip, F, n)
 
 
 def _corner_cotangents(c):

@@ -4,7 +4,8 @@ import numpy as np
 
 from .check_mesh import check_mesh
 from .edges import edges
-from .face_normals import face_normals
+from ._corners import corners
+from .face_normals import _face_normals
 from .orientation_consistent import _edge_face_pairs
 
 __all__ = ["dihedral_angles"]
@@ -54,7 +55,7 @@ def dihedral_angles(V, F):
     ([[0, 1]], 1.0)
     """
     V, F = check_mesh(V, F)
-    return _dihedral_angles(V, F, edges(F), face_normals(V, F))
+    return _dihedral_angles(V, F, edges(F), _face_normals(corners(V, F)))
 
 
 def _dihedral_angles(V, F, topo, N):

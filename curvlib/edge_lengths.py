@@ -34,6 +34,11 @@ def edge_lengths(V, F, *, squared=False):
     array([[5., 4., 3.]])
     """
     V, F = check_mesh(V, F)
+    return _edge_lengths(V, F, squared)
+
+
+def _edge_lengths(V, F, squared=False):
+    """:func:`edge_lengths` of a checked mesh."""
     P = V[F]
     d = np.roll(P, -2, axis=1) - np.roll(P, -1, axis=1)
     l_sq = np.einsum("fij,fij->fi", d, d)

@@ -30,5 +30,10 @@ def face_areas(V, F):
     array([3.])
     """
     V, F = check_mesh(V, F)
+    return _face_areas(V, F)
+
+
+def _face_areas(V, F):
+    """:func:`face_areas` of a checked mesh."""
     P = V[F]
     return 0.5 * np.linalg.norm(np.cross(P[:, 1] - P[:, 0], P[:, 2] - P[:, 0]), axis=1)

@@ -7,7 +7,8 @@ import numpy as np
 from ._rusink_core import _blocks, face_forms_block
 from ._tensor_frames import check_normals
 from .check_mesh import check_mesh
-from .vertex_normals import vertex_normals
+from ._corners import corners
+from .vertex_normals import _vertex_normals
 
 __all__ = ["face_second_fundamental_forms", "FaceSecondFundamentalForms"]
 
@@ -91,7 +92,7 @@ def face_second_fundamental_forms(V, F, *, normals=None, _typeset=False):
     True
     """
     V, F = check_mesh(V, F)
-    N = vertex_normals(V, F, weighting="max") if normals is None else check_normals(normals, len(V))
+    N = _vertex_normals(corners(V, F), F, len(V), "max") if normals is None else check_normals(normals, len(V))
     e, f, g, T, B, _, ok = _solve_face_forms(V, F, N, typeset=_typeset)
     II = np.stack([np.stack([e, f], axis=1), np.stack([f, g], axis=1)], axis=1)
     II[~ok] = np.nan

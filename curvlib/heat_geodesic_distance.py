@@ -3,10 +3,11 @@
 import numpy as np
 import scipy.sparse.linalg as spla
 
+from ._corners import corners
 from .check_mesh import MeshError, check_mesh
-from .cotan_laplacian import cotan_laplacian
-from .edge_lengths import edge_lengths
-from .mass_matrix import mass_matrix
+from .cotan_laplacian import _cotan_laplacian
+from .edge_lengths import _edge_lengths
+from .mass_matrix import _mass_matrix
 
 __all__ = ["heat_geodesic_distance"]
 
@@ -73,17 +74,18 @@ def heat_geodesic_distance(V, F, sources, *, t=None):
     >>> bool(np.abs(phi - exact).max() < 0.03)          # measured max error 0.016
     True
     """
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(V, F)   # once: the steps below take the checked arrays
     src = np.atleast_1d(np.asarray(sources))
     if src.size == 0 or src.dtype.kind not in "iu" or src.min() < 0 or src.max() >= len(V):
         raise MeshError(f"sources must be vertex indices in [0, {len(V)}); got {sources!r}")
     if t is None:
-        t = float(edge_lengths(V, F).mean()) ** 2
+        t = float(_edge_lengths(V, F).mean()) ** 2
     if not (np.isfinite(t) and t > 0):
         raise MeshError(f"t must be a positive time (length squared); got {t!r}")
 
-    L = cotan_laplacian(V, F)
-    M = mass_matrix(V, F)
+    c = corners(V, F)   # shared by L and M
+    L = _cotan_laplacian(c, F, len(V))
+    M = _mass_matrix(V, F, "mixed", c)
     delta = np.zeros(len(V))
     delta[src] = 1.0
     u = spla.spsolve((M - t * L).tocsc(), delta)

@@ -3,9 +3,10 @@
 import numpy as np
 import scipy.sparse as sp
 
+from ._corners import corners
 from .check_mesh import MeshError, check_mesh
-from .face_areas import face_areas
-from .vertex_areas import VERTEX_AREA_KINDS, vertex_areas
+from .face_areas import _face_areas
+from .vertex_areas import VERTEX_AREA_KINDS, _vertex_areas
 
 __all__ = ["mass_matrix", "MASS_MATRIX_KINDS"]
 
@@ -55,10 +56,15 @@ def mass_matrix(V, F, kind="mixed"):
     if kind not in MASS_MATRIX_KINDS:
         raise MeshError(f"unknown mass matrix kind {kind!r}; choose one of {', '.join(MASS_MATRIX_KINDS)}")
     V, F = check_mesh(V, F)
+    return _mass_matrix(V, F, kind)
+
+
+def _mass_matrix(V, F, kind, c=None):
+    """:func:`mass_matrix` of a checked mesh and a known `kind` (`c`: its corners, if already computed)."""
     n = len(V)
     if kind != "full":
-        return sp.csr_matrix(sp.diags(vertex_areas(V, F, kind=kind)))
-    A = face_areas(V, F)
+        return sp.csr_matrix(sp.diags(_vertex_areas(corners(V, F) if c is None else c, F, n, kind)))
+    A = _face_areas(V, F)
     rows = np.repeat(F, 3, axis=1).ravel()
     cols = np.tile(F, (1, 3)).ravel()
     eye = np.eye(3, dtype=bool).ravel()

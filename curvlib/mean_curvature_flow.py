@@ -9,8 +9,9 @@ import scipy.sparse.linalg as spla
 
 from ._warnings import MeshWarning
 from .check_mesh import MeshError, _count, _mesh_arg, _some, check_mesh
-from .cotan_laplacian import cotan_laplacian
-from .mass_matrix import mass_matrix
+from ._corners import corners
+from .cotan_laplacian import _cotan_laplacian, cotan_laplacian
+from .mass_matrix import _mass_matrix, mass_matrix
 
 __all__ = ["MeanCurvatureFlow", "mean_curvature_flow", "FLOW_SCHEMES", "FLOW_NORMALIZATIONS", "FLOW_ON_DEGENERATE"]
 
@@ -198,7 +199,8 @@ class MeanCurvatureFlow:
         if normalize is not None and (held & referenced).any():
             raise MeshError(f"normalize={normalize!r} rescales and moves every vertex, so it cannot hold "
                             f"fixed_vertices in place; use normalize=None with fixed_vertices")
-        m = mass_matrix(V, F, "mixed").diagonal()
+        c = corners(V, F)   # V, F checked above: the private forms take them as they are
+        m = _mass_matrix(V, F, "mixed", c).diagonal()
         no_area = referenced & (m <= 0)
         if no_area.any():
             if on_degenerate == "raise":
@@ -215,7 +217,7 @@ class MeanCurvatureFlow:
             self._vol0 = _volume(V, F)
             if abs(self._vol0) <= 1e-12 * self._A0 ** 1.5:
                 raise MeshError("normalize='volume': the mesh encloses zero volume")
-        self._L0 = cotan_laplacian(V, F) if (scheme == "conformal" or self.freeze_operator) else None
+        self._L0 = _cotan_laplacian(c, F, n) if (scheme == "conformal" or self.freeze_operator) else None
         self._m0 = m
         self._frozen = None
         self.steps_taken = 0
