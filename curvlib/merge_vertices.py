@@ -27,15 +27,19 @@ def _exact_groups(V):
     """For (n, 3) float64 V: ``(rep, k)``, rep[i] = smallest index with bitwise-equal coordinates (-0.0 == 0.0).
 
     One 64-bit hash per vertex, one sort of the hashes (with the index
-    packed in their low bits); rows that share a hash are compared exactly, and a hash collision (rows that differ) falls
-    back to an exact row sort. ``k`` is the number of distinct rows.
+    packed in their low bits); rows that share a hash are compared exactly,
+    and the runs where a hash collision joined different rows are sorted
+    again exactly. ``k`` is the number of distinct rows.
     """
     n = len(V)
     W = np.ascontiguousarray(V, dtype=np.float64) + 0.0       # -0.0 + 0.0 == +0.0: one bit pattern for zero
     B = W.view(np.uint64).reshape(n, 3)
+    C = np.ascontiguousarray(B.T)                             # coordinate-major: contiguous columns
     h = np.zeros(n, np.uint64)
+    b = np.empty(n, np.uint64)
     for k in range(3):   # splitmix-style mixing of each coordinate (modulo 2**64), then a polynomial combination
-        b = B[:, k] ^ (B[:, k] >> np.uint64(31))
+        np.right_shift(C[k], np.uint64(31), out=b)
+        b ^= C[k]
         b *= _MIX[k]
         b ^= b >> np.uint64(29)
         h *= _MIX[0]
@@ -56,9 +60,11 @@ def _exact_groups(V):
     first = order[start][run]                                 # (hash, index) order: the smallest index of each run
     rep = np.empty(n, np.int64)
     rep[order] = first
-    Bs = B[order]
     differ = np.zeros(n, bool)                                # a row unlike the previous one within its run
-    differ[1:] = ~start[1:] & (Bs[1:] != Bs[:-1]).any(axis=1)
+    for k in range(3):
+        c = C[k][order]
+        differ[1:] |= c[1:] != c[:-1]
+    differ[start] = False
     if differ.any():                                          # collisions: different rows, same hash
         members = np.isin(run, run[differ])                   # only the runs with a collision, compared exactly
         idx = order[members]
