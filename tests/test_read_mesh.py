@@ -512,3 +512,22 @@ def test_polygon_of_300_corners(tmp_path):
     _, F = curvlib.read_mesh(path)
     assert len(F) == 298 and (F[:, 0] == 0).all()     # convex: the fan from the first corner
     _polygon_checks(V, np.arange(300), F)
+
+
+def test_ply_vertex_element_with_a_list_property(tmp_path):
+    """A per-vertex list (e.g. texture coordinates per wedge) is read past; scalar vertex properties stay point data."""
+    import struct
+
+    V, F = _tetra()
+    for fmt, bo in (("binary_little_endian", "<"), ("binary_big_endian", ">")):
+        head = (f"ply\nformat {fmt} 1.0\nelement vertex 4\nproperty float x\nproperty list uchar float uv\n"
+                "property float y\nproperty float z\nproperty float q\nelement face 4\n"
+                "property list uchar int vertex_indices\nend_header\n").encode()
+        body = b"".join(struct.pack(bo + "fB" + "f" * k + "fff", V[i, 0], k, *[0.5] * k, V[i, 1], V[i, 2], float(i))
+                        for i, k in zip(range(4), (2, 0, 4, 2)))
+        body += b"".join(struct.pack(bo + "B3i", 3, *f) for f in F)
+        (tmp_path / "m.ply").write_bytes(head + body)
+        V2, F2, data = curvlib.read_mesh(tmp_path / "m.ply", point_data=True)
+        np.testing.assert_array_equal(V2, V)
+        np.testing.assert_array_equal(F2, F)
+        assert data["q"].tolist() == [0, 1, 2, 3] and "uv" not in data
