@@ -6,7 +6,8 @@ PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 
-# headless rendering: VTK through EGL (Mesa llvmpipe), no X server; static pyvista output
+# headless rendering: VTK through EGL (Mesa llvmpipe), no X server; static pyvista output.
+# These are for the pytest of `make test`/`make test-lib`; the book builds set their own (scripts/_jb.py).
 export VTK_DEFAULT_OPENGL_WINDOW := vtkEGLRenderWindow
 export PYVISTA_OFF_SCREEN := true
 export PYVISTA_JUPYTER_BACKEND := static

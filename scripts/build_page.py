@@ -32,6 +32,8 @@ if work.exists():
 (work / "_build" / ".views" / "views").mkdir(parents=True)
 import yaml  # noqa: E402
 
+from _jb import book_env, jupyter_book_cmd  # noqa: E402  (scripts/_jb.py: the command and environment of every book build)
+
 config = yaml.safe_load((root / "_config.yml").read_text())
 shutil.copytree(root / "book" / "_ext", work / "book" / "_ext")
 shutil.copytree(root / "book" / "_static", work / "book" / "_static")
@@ -73,15 +75,8 @@ config.setdefault("execute", {})["exclude_patterns"] = others
 # pages that are not executed have no glue data: do not warn about them here
 config["sphinx"]["config"].setdefault("suppress_warnings", []).append("mystnb.glue")
 (work / "_config.yml").write_text(yaml.safe_dump(config, sort_keys=False, allow_unicode=True))
-env = dict(os.environ)
-bindir = pathlib.Path(sys.executable).parent
-env["PATH"] = f"{bindir}{os.pathsep}{env.get('PATH', '')}"
-for k, v in {"VTK_DEFAULT_OPENGL_WINDOW": "vtkEGLRenderWindow", "PYVISTA_OFF_SCREEN": "true",
-             "PYVISTA_JUPYTER_BACKEND": "static", "PYDEVD_DISABLE_FILE_VALIDATION": "1"}.items():
-    env.setdefault(k, v)
-env["MPLBACKEND"] = "module://matplotlib_inline.backend_inline"  # inline figures, whatever the caller has set
-proc = subprocess.run([str(bindir / "jupyter-book"), "build", ".", "--builder", "html", "-W", "--keep-going", "--all"],
-                      cwd=work, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+proc = subprocess.run(jupyter_book_cmd("."), cwd=work, env=book_env(),
+                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 log = work / "build.log"
 log.write_text(proc.stdout)
 warnings = [l for l in proc.stdout.splitlines() if ("WARNING" in l or "ERROR" in l) and "IPKernelApp" not in l]

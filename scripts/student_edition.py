@@ -128,13 +128,11 @@ def build():
     views = ROOT / "_build" / ".views" / "views"
     if views.is_dir():  # cached pages do not re-create their 3D views
         shutil.copytree(views, src / "_build" / ".views" / "views", dirs_exist_ok=True)
-    env = dict(os.environ)
-    env["MPLBACKEND"] = "module://matplotlib_inline.backend_inline"
-    bindir = pathlib.Path(sys.executable).parent
-    env["PATH"] = f"{bindir}{os.pathsep}{env.get('PATH', '')}"
-    cmd = [str(bindir / "jupyter-book"), "build", str(src), "--builder", "html", "-W", "--keep-going",
-           "--path-output", str(ROOT / "_build" / "student")]
-    code = subprocess.call(cmd, env=env, cwd=ROOT)
+    sys.path.insert(0, str(ROOT / "scripts"))  # also when the tests load this file as a module
+    from _jb import book_env, jupyter_book_cmd  # the command and environment of every book build
+
+    cmd = jupyter_book_cmd(src, "--path-output", ROOT / "_build" / "student", all_pages=False)
+    code = subprocess.call(cmd, env=book_env(), cwd=ROOT)
     if code:
         sys.exit(f"student edition build failed (exit {code})")
     print(f"removed {total} solution blocks")

@@ -6,15 +6,18 @@ emits a Python warning, and a broken cross-reference. Each defective build
 must fail, so a green book build really means every page ran cleanly.
 """
 
+import importlib.util
 import pathlib
 import shutil
 import subprocess
-import sys
 
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 pytestmark = pytest.mark.book
+_spec = importlib.util.spec_from_file_location("_jb", ROOT / "scripts" / "_jb.py")
+jb = importlib.util.module_from_spec(_spec)  # the command and environment of every book build
+_spec.loader.exec_module(jb)
 
 HEADER = """---
 jupytext:
@@ -44,7 +47,7 @@ DEFECTS = {
 }
 
 
-def _build(tmp_path, extra, env=None):
+def _build(tmp_path, extra):
     book = tmp_path / "book"
     book.mkdir(parents=True)
     shutil.copy(ROOT / "_config.yml", tmp_path / "_config.yml")
@@ -55,9 +58,8 @@ def _build(tmp_path, extra, env=None):
     (tmp_path / "_build" / ".views").mkdir(parents=True)
     (tmp_path / "_toc.yml").write_text("format: jb-book\nroot: book/intro\n")
     (book / "intro.md").write_text(HEADER + extra)
-    bindir = pathlib.Path(sys.executable).parent
-    proc = subprocess.run([str(bindir / "jupyter-book"), "build", ".", "--builder", "html", "-W", "--keep-going", "--all"],
-                          cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+    proc = subprocess.run(jb.jupyter_book_cmd("."), cwd=tmp_path, env=jb.book_env(),
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     return proc.returncode, proc.stdout
 
 
