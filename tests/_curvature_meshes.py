@@ -7,8 +7,11 @@ are cached for the whole test session.
 import functools
 
 import numpy as np
+import scipy.sparse as sp
 
 import curvlib
+
+from ._discrete_meshes import random_rotation
 
 RESOLUTIONS = (12, 24, 48)
 
@@ -22,12 +25,23 @@ def _surface(name):
     return catalogue.hyperbolic_paraboloid(1, 1)
 
 
-@functools.lru_cache(maxsize=None)
-def rotation(rng):
-    """A random proper rotation (det +1)."""
-    Q, R = np.linalg.qr(rng.normal(size=(3, 3)))
-    Q = Q * np.sign(np.diag(R))
-    return Q if np.linalg.det(Q) > 0 else -Q
+#: :func:`random_rotation`, drawn once per generator: a test that loops over meshes or methods with
+#: one generator moves every mesh by the same rotation.
+rotation = functools.lru_cache(maxsize=None)(random_rotation)
+
+
+def away_from_boundary(F, n, rings=0):
+    """(n,) bool: the vertices more than `rings` rings away from the boundary (rings=0: not on it)."""
+    b = curvlib.boundary_vertices(F, n)
+    if not b.any() or rings == 0:
+        return ~b
+    i = np.r_[F[:, 0], F[:, 1], F[:, 2]]
+    j = np.r_[F[:, 1], F[:, 2], F[:, 0]]
+    A = sp.csr_matrix((np.ones(2 * len(i)), (np.r_[i, j], np.r_[j, i])), shape=(n, n))
+    x = b.astype(float)
+    for _ in range(rings):
+        x = x + A @ x
+    return x == 0
 
 
 def cylinder(res=12):
@@ -52,7 +66,7 @@ def interior_mask(m, name):
     if name == "paraboloid":
         return (np.abs(m.V[:, 0]) < 0.6) & (np.abs(m.V[:, 1]) < 0.6)
     if name == "cylinder":
-        return ~curvlib.boundary_vertices(m.F, len(m.V))
+        return away_from_boundary(m.F, len(m.V))
     return np.ones(len(m.V), bool)
 
 
@@ -93,3 +107,39 @@ def check_frames(c, N=None):
     if N is not None:
         np.testing.assert_allclose(np.einsum("ij,ij->i", c.dmin[ok], N[ok]), 0, atol=1e-12)
         np.testing.assert_allclose(np.einsum("ij,ij->i", c.dmax[ok], N[ok]), 0, atol=1e-12)
+
+
+def awkward_meshes():
+    """Open, noisy, non-manifold, misoriented and degenerate meshes, with unreferenced vertices.
+
+    Yields ``(name, V, F)``: the meshes on which the blocked kernels are compared with their plain
+    references.
+    """
+    rng = np.random.default_rng(3)
+    t = curvlib.shapes.torus(R=1.0, r=0.4, n_major=30, n_minor=12)
+    V = t.V + t.N * rng.normal(size=(len(t.V), 1)) * 0.01
+    yield "noisy torus", V, t.F
+    keep = np.ones(len(t.F), bool)
+    keep[40:90] = False
+    yield "cut torus + unreferenced vertex", np.vstack([V, [[4.0, 4, 4]]]), t.F[keep]
+    F = t.F.copy()
+    F[:6] = F[:6, ::-1]
+    yield "misoriented patch", V, F
+    yield "fin (non-manifold edge)", np.vstack([V, [[3.0, 0, 0]]]), np.vstack([t.F, [[t.F[0, 0], t.F[0, 1], len(V)]]])
+    c = curvlib.shapes.spherical_cap(3)
+    Vc = c.V.copy()
+    Vc[c.F[0, 1]] = Vc[c.F[0, 0]]                      # a zero-length edge: two degenerate faces
+    yield "cap with degenerate faces", Vc, c.F
+
+
+def assert_same_curvature(c, ref, rtol=1e-9):
+    """Two Curvature results agree: NaN in the same places, values to `rtol` of the largest |k|,
+    directions up to sign where the principal values are apart."""
+    scale = np.nanmax(np.abs(np.r_[ref.kmin, ref.kmax]))
+    for x, y in zip(c[:4], ref[:4]):
+        assert np.array_equal(np.isnan(x), np.isnan(y))
+        np.testing.assert_allclose(x, y, rtol=rtol, atol=rtol * scale * scale)
+    gap = np.abs(ref.kmax - ref.kmin) > 1e-6 * scale
+    for d, dr in zip(c[4:], ref[4:]):
+        assert np.array_equal(np.isnan(d), np.isnan(dr))
+        np.testing.assert_allclose(np.abs(np.einsum("ij,ij->i", d[gap], dr[gap])), 1, atol=1e-8)

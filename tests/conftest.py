@@ -9,6 +9,8 @@ import pytest
 
 from curvlib.shapes import grid_faces
 
+from . import _discrete_meshes
+
 
 @pytest.fixture
 def rng():
@@ -22,9 +24,7 @@ def tetrahedron():
 
     Every corner angle is pi/3, so every vertex has defect 2 pi - 3 pi/3 = pi.
     """
-    V = np.array([[1.0, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]])
-    F = np.array([[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2]])
-    return V, F
+    return _discrete_meshes.tetrahedron()
 
 
 @pytest.fixture

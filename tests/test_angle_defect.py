@@ -6,16 +6,13 @@ import pytest
 import curvlib
 from curvlib import MeshError, shapes
 
+from ._discrete_meshes import random_rotation
+
 EPS = np.finfo(float).eps
 
 
 def _fan_faces(n):
     return np.array([[0, i, i % n + 1] for i in range(1, n + 1)])
-
-
-def _rotation(rng):
-    Q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
-    return Q * np.sign(np.linalg.det(Q))
 
 
 # --- hand-computable meshes ---------------------------------------------------------
@@ -150,8 +147,8 @@ def test_isometric_folding_keeps_the_defect():
 def test_rigid_motion_scale_and_orientation_invariance(name, rng):
     V, F = GB[name]
     d = curvlib.angle_defect(V, F)
-    W = 3.7 * V @ _rotation(rng).T + [1.0, -2.0, 3.0]
-    # moving the points rounds them: measured max change 1.1e-14 (holed_plate, the largest coordinates)
+    W = 3.7 * V @ random_rotation(rng).T + [1.0, -2.0, 3.0]
+    # moving the points rounds them: measured max change 2.6e-14 (holed_plate, the largest coordinates)
     np.testing.assert_allclose(curvlib.angle_defect(W, F), d, rtol=0, atol=1e-13)
     # a power-of-two scale is exact in floating point, so the defect (dimensionless) is bit-identical
     np.testing.assert_array_equal(curvlib.angle_defect(0.125 * V, F), d)

@@ -11,11 +11,11 @@ import functools
 
 import numpy as np
 import pytest
-import scipy.sparse as sp
 
 import curvlib
 
-from ._curvature_meshes import check_cylinder, check_frames, rotation as _rotation
+from ._curvature_meshes import away_from_boundary, check_cylinder, check_frames, rotation as _rotation
+from ._discrete_meshes import tetrahedron
 
 RES = (16, 32, 64)
 
@@ -44,22 +44,8 @@ def _mesh(name, res, jitter):
     return curvlib.shapes.sample(_surface(name), dom, res, periodic=per, seed=1, jitter=jitter)
 
 
-def _interior(m, rings=2):
-    b = curvlib.boundary_vertices(m.F, len(m.V))
-    if not b.any():
-        return ~b
-    F = m.F
-    i = np.r_[F[:, 0], F[:, 1], F[:, 2]]
-    j = np.r_[F[:, 1], F[:, 2], F[:, 0]]
-    A = sp.csr_matrix((np.ones(2 * len(i)), (np.r_[i, j], np.r_[j, i])), shape=(len(m.V),) * 2)
-    x = b.astype(float)
-    for _ in range(rings):
-        x = x + A @ x
-    return x == 0
-
-
 def _rms(c, m):
-    inner = _interior(m)
+    inner = away_from_boundary(m.F, len(m.V), rings=2)
     scale = np.max(np.maximum(np.abs(m.kmin), np.abs(m.kmax)))
     e = np.r_[(c.kmin - m.kmin)[inner], (c.kmax - m.kmax)[inner]] / scale
     assert np.isfinite(e).all()
@@ -271,8 +257,7 @@ def test_sphere_sign_and_curvature_api():
 
 def test_nan_only_where_documented():
     # a tetrahedron and an octahedron: 3 and 5 neighbours at any ring, too few for 9 unknowns
-    V = np.array([[1.0, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]])
-    F = np.array([[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2]])
+    V, F = tetrahedron()
     c = curvlib.jet_curvature(V, F)
     assert all(np.isnan(x).all() for x in c)
     # an icosahedron: 11 neighbours, but the antipode sits at u = v = 0 (a zero row) and the other

@@ -5,7 +5,7 @@ import pytest
 
 import curvlib
 
-from ._curvature_meshes import check_cylinder, check_frames, measured_order
+from ._curvature_meshes import assert_same_curvature, awkward_meshes, check_cylinder, check_frames, measured_order
 
 
 def test_sphere():
@@ -72,20 +72,16 @@ def _reference_normal_cycle(V, F, rings):
 
 @pytest.mark.parametrize("rings", [1, 2, 3])
 def test_half_edges_equal_the_edge_formulas(rings):
-    from .test_rusinkiewicz_curvature import _assert_same_curvature, _awkward_meshes
-
-    for _name, V, F in _awkward_meshes():
+    for _name, V, F in awkward_meshes():
         c = curvlib.normal_cycle_curvature(V, F, rings=rings)
-        _assert_same_curvature(c, _reference_normal_cycle(V, F, rings))
+        assert_same_curvature(c, _reference_normal_cycle(V, F, rings))
 
 
 def test_halfedge_twins():
     from curvlib._ncycle_core import halfedge_twins
     from curvlib.orientation_consistent import misoriented_edges
 
-    from .test_rusinkiewicz_curvature import _awkward_meshes
-
-    for _name, V, F in _awkward_meshes():
+    for _name, V, F in awkward_meshes():
         m = len(F)
         twin, lo, hi = halfedge_twins(np.ascontiguousarray(F.T), len(V))
         topo = curvlib.edges(F)

@@ -16,6 +16,8 @@ from hypothesis import strategies as st
 import curvlib
 from curvlib import shapes
 
+from ._curvature_meshes import away_from_boundary
+
 PROFILE = dict(deadline=None, derandomize=True, database=None, suppress_health_check=[HealthCheck.too_slow])
 
 
@@ -54,10 +56,6 @@ def _rotation(q):
     return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
                      [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
                      [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
-
-
-def _interior(V, F):
-    return ~curvlib.boundary_vertices(F, len(V))
 
 
 def _close(a, b, scale, rtol=1e-7):
@@ -162,7 +160,7 @@ def test_laplacian_identities(name):
 def test_finite_at_interior_vertices(name, method):
     V, F = pool()[name]
     c = curvlib.curvature(V, F, method=method)
-    inner = _interior(V, F)
+    inner = away_from_boundary(F, len(V))
     for x in (c.K, c.H, c.kmin, c.kmax):
         assert len(x) == len(V)
         assert np.isfinite(x[inner]).all()

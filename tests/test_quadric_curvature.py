@@ -6,6 +6,7 @@ import pytest
 import curvlib
 
 from ._curvature_meshes import check_cylinder, check_frames, measured_order
+from ._discrete_meshes import tetrahedron
 
 
 def test_sphere_converges_second_order():
@@ -46,8 +47,7 @@ def test_second_order_convergence(name):
 
 def test_rings_option_and_small_neighbourhoods():
     # a tetrahedron: every vertex has 3 neighbours, < 6 at any ring: NaN, documented
-    V = np.array([[1.0, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]])
-    F = np.array([[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2]])
+    V, F = tetrahedron()
     c = curvlib.quadric_curvature(V, F)
     assert np.isnan(c.kmin).all() and np.isnan(c.dmax).all()
     # an icosahedron's 1-ring has 5 neighbours: grown to the 2-ring (11), finite

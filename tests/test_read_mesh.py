@@ -6,6 +6,8 @@ import pytest
 import curvlib
 from curvlib import MeshError
 
+from ._discrete_meshes import tetrahedron as _tetra
+
 
 @pytest.fixture
 def sphere():
@@ -215,12 +217,6 @@ def test_error_stl(tmp_path, sphere):
 
 
 # ---- PLY with other properties (issue 14, item 1) ----------------------------------------------
-
-def _tetra():
-    V = np.array([[1.0, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]])
-    F = np.array([[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2]])
-    return V, F
-
 
 def _meshlab_ply(V, F, fmt, normals=True, colours=True, quality=True, flags=True, texcoord=False):
     """A PLY with the property order of PyMeshLab's default save, built by hand with struct.

@@ -6,7 +6,7 @@ import pytest
 import curvlib
 from curvlib.rusinkiewicz_curvature import _voronoi_corner_areas
 
-from ._curvature_meshes import check_cylinder, check_frames, measured_order
+from ._curvature_meshes import assert_same_curvature, awkward_meshes, check_cylinder, check_frames, measured_order
 
 
 def test_sphere_exact_with_max_normals():
@@ -76,25 +76,6 @@ def test_errors():
 
 # --- the blocked implementation (curvlib._rusink_core) against the plain formulas -------------
 
-def _awkward_meshes():
-    """Open, noisy, non-manifold, misoriented and degenerate meshes, with unreferenced vertices."""
-    rng = np.random.default_rng(3)
-    t = curvlib.shapes.torus(R=1.0, r=0.4, n_major=30, n_minor=12)
-    V = t.V + t.N * rng.normal(size=(len(t.V), 1)) * 0.01
-    yield "noisy torus", V, t.F
-    keep = np.ones(len(t.F), bool)
-    keep[40:90] = False
-    yield "cut torus + unreferenced vertex", np.vstack([V, [[4.0, 4, 4]]]), t.F[keep]
-    F = t.F.copy()
-    F[:6] = F[:6, ::-1]
-    yield "misoriented patch", V, F
-    yield "fin (non-manifold edge)", np.vstack([V, [[3.0, 0, 0]]]), np.vstack([t.F, [[t.F[0, 0], t.F[0, 1], len(V)]]])
-    c = curvlib.shapes.spherical_cap(3)
-    Vc = c.V.copy()
-    Vc[c.F[0, 1]] = Vc[c.F[0, 0]]                      # a zero-length edge: two degenerate faces
-    yield "cap with degenerate faces", Vc, c.F
-
-
 def _rotate_frames(T1, T2, N_old, N_new):
     """Minimal rotation (about ``N_old x N_new``) of the tangent frames into the plane of N_new.
 
@@ -141,28 +122,17 @@ def _reference_rusinkiewicz(V, F, area="mixed"):
     return result(*principal_from_tensor(k[0] / sA, k[1] / sA, k[2] / sA, T1, T2), valid)
 
 
-def _assert_same_curvature(c, ref, rtol=1e-9):
-    scale = np.nanmax(np.abs(np.r_[ref.kmin, ref.kmax]))
-    for x, y in zip(c[:4], ref[:4]):
-        assert np.array_equal(np.isnan(x), np.isnan(y))
-        np.testing.assert_allclose(x, y, rtol=rtol, atol=rtol * scale * scale)
-    gap = np.abs(ref.kmax - ref.kmin) > 1e-6 * scale
-    for d, dr in zip(c[4:], ref[4:]):
-        assert np.array_equal(np.isnan(d), np.isnan(dr))
-        np.testing.assert_allclose(np.abs(np.einsum("ij,ij->i", d[gap], dr[gap])), 1, atol=1e-8)
-
-
 @pytest.mark.parametrize("area", ["mixed", "barycentric", "voronoi"])
 def test_blocked_equals_plain_formulas(area):
-    for _name, V, F in _awkward_meshes():
-        _assert_same_curvature(curvlib.rusinkiewicz_curvature(V, F, area=area), _reference_rusinkiewicz(V, F, area))
+    for _name, V, F in awkward_meshes():
+        assert_same_curvature(curvlib.rusinkiewicz_curvature(V, F, area=area), _reference_rusinkiewicz(V, F, area))
 
 
 @pytest.mark.parametrize("block", [1, 7, 64])
 def test_block_size_does_not_matter(monkeypatch, block):
     from curvlib import _rusink_core
 
-    meshes = list(_awkward_meshes())
+    meshes = list(awkward_meshes())
     before = [curvlib.rusinkiewicz_curvature(V, F) for _, V, F in meshes]
     nc_before = [curvlib.normal_cycle_curvature(V, F) for _, V, F in meshes]
     monkeypatch.setattr(_rusink_core, "BLOCK", block)
