@@ -63,6 +63,9 @@ from .corrected_curvature import corrected_curvature
 from .jet_curvature import jet_curvature
 from .curvature import AREA_KINDS, METHODS, Curvature, curvature
 
+# point clouds: normals and curvature without a mesh
+from .point_cloud_curvature import PointCloudCurvature, point_cloud_curvature
+
 # mean curvature flow (§5.5.1)
 from .mean_curvature_flow import FLOW_NORMALIZATIONS, FLOW_SCHEMES, MeanCurvatureFlow, mean_curvature_flow
 
@@ -85,6 +88,7 @@ __all__ = [
     "ReadInfo", "MergedVertices", "merge_vertices", "CleanMesh", "clean_mesh",
     "FaceSecondFundamentalForms", "face_second_fundamental_forms", "taubin_curvature", "rusinkiewicz_curvature",
     "quadric_curvature", "normal_cycle_curvature", "corrected_curvature", "jet_curvature", "AREA_KINDS", "METHODS", "Curvature", "curvature",
+    "PointCloudCurvature", "point_cloud_curvature",
     "FLOW_SCHEMES", "FLOW_NORMALIZATIONS", "MeanCurvatureFlow", "mean_curvature_flow",
     "heat_geodesic_distance",
 ]
