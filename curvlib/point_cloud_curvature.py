@@ -138,6 +138,14 @@ def point_cloud_curvature(P, k=None, radius=None, method="jet", *, degree=3, nor
     to the same points, down to the quadric. NaN (in every curvature
     output) is left where even the quadric cannot be fitted.
 
+    The fit is as good as the neighbourhood is balanced about p. Random or
+    jittered samples are (second order for the jet, measured in
+    ``tests/test_point_cloud_curvature.py``); a lopsided neighbourhood, all
+    on one side of p, is not: on a regular grid with 40 % of its points
+    removed at random, the 20 nearest points of a few points give errors of
+    the order of the curvature itself (measured: 1.9 where kmax = 2.5 on
+    a torus; 0.2 with k = 30).
+
     Parameters
     ----------
     P : (n, 3) float array

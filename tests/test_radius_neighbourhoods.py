@@ -115,3 +115,11 @@ def test_unreferenced_vertices_are_nan_and_not_neighbours():
         b = fn(s.V, s.F, radius=r)
         assert np.isnan(a.H[len(s.V):]).all()
         assert np.array_equal(a.H[:len(s.V)], b.H)
+
+
+@pytest.mark.parametrize("fn", FITS)
+def test_rings_default_is_two_rings_exactly(fn):
+    s = curvlib.shapes.torus(1.0, 0.4, 24)
+    a, b = fn(s.V, s.F), fn(s.V, s.F, rings=2)
+    for x, y in zip(a, b):
+        assert np.array_equal(x, y, equal_nan=True)
