@@ -19,7 +19,7 @@ export PIP_DISABLE_PIP_VERSION_CHECK := 1
 help:
 	@echo "make book   build the book into _build/html (sets everything up first)"
 	@echo "make test   run every test: library, doctests, strict book build, browser"
-	@echo "make test-lib   only the library tests and doctests (fast)"
+	@echo "make test-lib   the library tests and doctests, without those marked slow"
 	@echo "make student    the student edition (no solutions) into _build/student"
 	@echo "make notebooks  .ipynb of every page, student and instructor, into _build/notebooks"
 	@echo "make lab    the student notebooks in JupyterLab (writes them first)"
@@ -72,8 +72,9 @@ lab: notebooks
 test: setup-test
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python -m pytest
 
+# the fast set: no book build, no browser, no test marked slow (make test runs those too)
 test-lib: setup
-	$(BIN)/python -m pytest -m "not book"
+	$(BIN)/python -m pytest -m "not book and not slow"
 
 serve:
 	$(BIN)/python -m http.server --directory _build/html --bind 127.0.0.1 8000

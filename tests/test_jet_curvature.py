@@ -156,7 +156,8 @@ JET3 = {
 }
 
 
-@pytest.mark.parametrize("name, jitter", sorted(JET3))
+@pytest.mark.parametrize("name, jitter", [  # sympy truth of the ellipsoid and torus: ~40 s and ~15 s loaded
+    pytest.param(*case, marks=pytest.mark.slow) if case[0] in ("ellipsoid", "torus") else case for case in sorted(JET3)])
 def test_cubic_jet_is_second_order_clean_and_jittered(name, jitter):
     """Degree 3, rings 2, resolutions 16, 32, 64: order and finest error as measured (JET3), on clean
     and tangentially jittered (0.2 grid spacings) meshes alike."""
@@ -171,7 +172,8 @@ QUADRIC_JITTER = {"ellipsoid": (1.42, 3.92e-3), "torus": (1.50, 1.44e-2), "hyper
                   "monkey_saddle": (1.31, 7.41e-3), "catenoid": (1.48, 2.09e-2)}
 
 
-@pytest.mark.parametrize("name", sorted(QUADRIC_JITTER))
+@pytest.mark.parametrize("name", [pytest.param(n, marks=pytest.mark.slow) if n == "ellipsoid" else n  # ellipsoid: ~9 s
+                                  for n in sorted(QUADRIC_JITTER)])
 def test_cubic_jet_beats_the_quadric_on_jittered_meshes(name):
     """On jittered meshes the quadric fit's order drops towards 1 (cubic terms alias into the
     quadratic ones on asymmetric neighbourhoods: measured 1.12-1.50) while the cubic jet stays second

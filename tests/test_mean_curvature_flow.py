@@ -22,8 +22,8 @@ def _spread(X):
     # the exact law, backward Euler by a further O(dt)), implicit and conformal 5.3e-3; the conformal flow equals the
     # implicit one on a sphere (cotangents are scale-invariant)
     ("explicit", 1e-3, 3e-3),
-    ("implicit", 1e-3, 8e-3),
-    ("conformal", 1e-3, 8e-3),
+    pytest.param("implicit", 1e-3, 8e-3, marks=pytest.mark.slow),   # 200 sparse solves, ~7 s loaded
+    pytest.param("conformal", 1e-3, 8e-3, marks=pytest.mark.slow),
 ])
 def test_sphere_radius_law(scheme, dt, tol):
     s = curvlib.shapes.icosphere(3)

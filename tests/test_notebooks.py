@@ -221,7 +221,7 @@ def test_student_notebook_with_a_solution_passes_its_check(student_root, tmp_pat
     assert "check_angle_defect: passed" in _outputs(check), _outputs(check)[:500]
 
 
-@pytest.mark.book  # about 70 s on a loaded 2-core machine (PyVista rendering): with the slow tests
+@pytest.mark.slow  # about 70 s on a loaded 2-core machine (PyVista rendering)
 def test_student_notebook_with_a_3d_view_embeds_it(student_root, tmp_path):
     path = _copy_out(student_root, tmp_path, "gaussian-curvature")
     nb = _execute(path)
@@ -264,6 +264,7 @@ def test_every_page_offers_its_notebook_for_download(tmp_path):
     assert carried == nbformat.reads(json.dumps(written), as_version=4)
 
 
+@pytest.mark.slow  # a kernel runs every exercise, ~16 s loaded (the one-solution notebook test stays fast)
 def test_student_notebook_with_the_reference_solutions_passes_every_check(book, student_root, tmp_path):
     """Paste the book's solutions (the instructor notebook's solution cells) into the student stubs: all pass."""
     import nbformat

@@ -10,6 +10,7 @@ every run.
 import functools
 
 import numpy as np
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -67,6 +68,7 @@ quats = st.tuples(*[st.floats(-1, 1) for _ in range(4)]).filter(lambda q: np.lin
 shifts = st.tuples(*[st.floats(-10, 10) for _ in range(3)])
 
 
+@pytest.mark.slow  # 25 examples x every method, ~18 s loaded
 @settings(max_examples=25, **PROFILE)
 @given(name=meshes, method=methods, q=quats, shift=shifts)
 def test_rigid_motion_invariance(name, method, q, shift):
@@ -80,6 +82,7 @@ def test_rigid_motion_invariance(name, method, q, shift):
         assert _close(x, y, scale, rtol=1e-6)
 
 
+@pytest.mark.slow  # 25 examples x every method, ~6 s
 @settings(max_examples=25, **PROFILE)
 @given(name=meshes, method=methods, seed=st.integers(0, 2**32 - 1))
 def test_vertex_face_and_corner_permutations(name, method, seed):

@@ -128,7 +128,7 @@ def test_blocked_equals_plain_formulas(area):
         assert_same_curvature(curvlib.rusinkiewicz_curvature(V, F, area=area), _reference_rusinkiewicz(V, F, area))
 
 
-@pytest.mark.parametrize("block", [1, 7, 64])
+@pytest.mark.parametrize("block", [pytest.param(1, marks=pytest.mark.slow), 7, 64])  # BLOCK = 1: ~14 s loaded
 def test_block_size_does_not_matter(monkeypatch, block):
     from curvlib import _rusink_core
 

@@ -28,8 +28,8 @@ def _face_normal_agreement(m):
 
 @pytest.mark.parametrize("S, dom, per, chi", [
     (catalogue.sphere(1.5), SPHERE_DOM, (False, True), 2),
-    (catalogue.ellipsoid(1, 2, 3), SPHERE_DOM, (False, True), 2),
-    (catalogue.torus(2, 0.7), TORUS_DOM, (True, True), 0),
+    pytest.param(catalogue.ellipsoid(1, 2, 3), SPHERE_DOM, (False, True), 2, marks=pytest.mark.slow),  # sympy, ~10 s
+    pytest.param(catalogue.torus(2, 0.7), TORUS_DOM, (True, True), 0, marks=pytest.mark.slow),  # sympy, ~45 s loaded
 ])
 @pytest.mark.parametrize("irregular", [False, True])
 def test_closed_surfaces_are_closed_oriented_outward(S, dom, per, chi, irregular):
@@ -67,6 +67,7 @@ def test_open_surfaces_and_gauss_bonnet_with_boundary(S, dom, per, chi, loops):
     assert abs(total - 2 * np.pi * chi) < 1e-9
 
 
+@pytest.mark.slow  # sympy on a new torus, ~20 s loaded
 def test_truth_matches_the_symbolic_surface_at_random_vertices(rng):
     """Recover each vertex's parameters from its position and compare with sympy's own evaluation."""
     S = catalogue.torus(2, 0.75)
@@ -98,6 +99,7 @@ def test_jittered_ellipsoid_truth_and_pole_limits():
     np.testing.assert_allclose(np.einsum("ij,ij->i", m.dmin[ok], m.dmax[ok]), 0, atol=1e-9)
 
 
+@pytest.mark.slow  # sympy sampling of two new surfaces, ~14 s
 def test_noise_moves_along_the_normal_and_keeps_the_truth():
     S = catalogue.torus(2, 0.7)
     clean = shapes.sample(S, TORUS_DOM, (16, 10), periodic=(True, True), jitter=0.2, seed=5)

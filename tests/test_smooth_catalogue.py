@@ -59,6 +59,7 @@ def test_torus(rng):
     _check(catalogue.torus(R, r), "torus", truth, rng)
 
 
+@pytest.mark.slow  # sympy on a general ellipsoid, ~30 s loaded (the doctest of catalogue.ellipsoid stays fast)
 def test_ellipsoid(rng):
     a, b, c = 1, sp.Rational(3, 2), sp.Rational(5, 2)
     S = catalogue.ellipsoid(a, b, c)
@@ -87,6 +88,7 @@ def test_graphs_match_monge_formulas(name, make, f, rng):
     _check(S, name, _monge(f, S), rng)
 
 
+@pytest.mark.slow  # sympy, ~20 s loaded (catalogue doctests and test_smooth_metric keep them in the fast set)
 def test_catenoid_and_helicoid(rng):
     c = sp.Rational(3, 2)
     k = 1 / (c * sp.cosh(v) ** 2)
@@ -95,6 +97,7 @@ def test_catenoid_and_helicoid(rng):
     _check(catalogue.helicoid(c), "helicoid", truth, rng)
 
 
+@pytest.mark.slow  # sympy, ~13 s loaded (the doctest of catalogue.enneper stays fast)
 def test_enneper(rng):
     w = 1 + u ** 2 + v ** 2
     _check(catalogue.enneper(), "enneper", {"K": -4 / w ** 4, "H": 0, "kmin": -2 / w ** 2, "kmax": 2 / w ** 2}, rng)
@@ -132,6 +135,7 @@ def test_ellipsoid_normal_is_gradient_direction(rng):
 
 # --- the catenoid-helicoid family (erratum 19) ---------------------------------------
 
+@pytest.mark.slow  # sympy over the family, ~35 s loaded (its doctest stays fast)
 def test_catenoid_helicoid_family_same_I_K_H_different_II():
     t = sp.Symbol("t", real=True)
     fam = catalogue.catenoid_helicoid(t)

@@ -68,6 +68,7 @@ z_f = sp.Function("z")
 A_, B_ = sp.symbols("a b", real=True)
 
 
+@pytest.mark.slow  # sympy integrals, ~12 s loaded
 def test_revolution_K_and_total_K_for_an_arbitrary_profile():
     from curvlib.smooth import gauss_bonnet_of_revolution, surface_of_revolution
     rho, z = rho_f(s), z_f(s)
@@ -93,6 +94,7 @@ def test_revolution_total_is_2_pi_chi(poles, chi):
         assert gb.boundary == 0
 
 
+@pytest.mark.slow  # sympy integrals, ~11 s loaded
 def test_revolution_concrete_profiles_agree_with_the_integrals():
     """Unit sphere cap (pole found from rho(0) = 0), a torus band, a cone: against the 2-D integrals above."""
     from curvlib.smooth import gauss_bonnet_of_revolution

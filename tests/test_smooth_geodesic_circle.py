@@ -95,6 +95,7 @@ def test_series_is_right_about_the_pole_of_a_surface_of_revolution():
     assert sp.expand(C - C2) == 0 and sp.expand(A - A2) == 0
 
 
+@pytest.mark.slow  # sympy series of a general surface, ~8 s loaded
 def test_series_from_one_ray_of_a_general_surface_has_a_spurious_r4_term():
     """Why geodesic_circle_series is restricted: K sampled along one geodesic of a surface without symmetry.
 

@@ -28,7 +28,8 @@ def _shot_vs_series(S, point, exact):
 
 @pytest.mark.parametrize("S, point, exact", [
     (BUMPY, P, True),                                                    # exact rationals, F != 0, K < 0
-    (catalogue.ellipsoid(1, 2, 3), (sp.Rational(1, 2), sp.Rational(1, 3)), False),   # general point, floats
+    pytest.param(catalogue.ellipsoid(1, 2, 3), (sp.Rational(1, 2), sp.Rational(1, 3)), False,   # general point, floats
+                 marks=pytest.mark.slow),                                 # sympy and shooting, ~4 s
 ], ids=["graph", "ellipsoid"])
 def test_series_agrees_with_shot_geodesics_to_the_next_term(S, point, exact):
     shot, (C5, A5), (C7, A7) = _shot_vs_series(S, point, exact)

@@ -43,6 +43,7 @@ def test_equals_det_of_shape_operator_on_catalogue_surfaces(S):
     assert sp.simplify(gaussian_curvature_from_metric(*metric_of(S)) - S.K) == 0
 
 
+@pytest.mark.slow  # sympy simplification, ~5 s
 def test_non_orthogonal_graph_without_symmetry():
     """z = f(x, y) with no symmetry: F = f_x f_y != 0; Brioschi equals det(I^-1 II) at random points."""
     f = x ** 2 / 3 + x * y / 5 - y ** 2 + x ** 3 / 7 + x * y ** 2 / 2 - y ** 3 / 4

@@ -55,6 +55,7 @@ def test_sign_convention_sphere_is_positive_and_II_is_minus_Xij_dot_n():
     assert S.II[0, 0].subs(S.u, sp.pi / 2) > 0
 
 
+@pytest.mark.slow  # sympy sampling, ~11 s loaded
 def test_shape_operator_is_gauss_map_differential(saddle, rng):
     S = saddle
     assert S.I[0, 1] != 0
@@ -79,6 +80,7 @@ def test_non_orthogonal_chart_needs_I_inverse(saddle, rng):
     assert np.abs(H_wrong - S.numeric("H")(X, Y)).max() > 0.1
 
 
+@pytest.mark.slow  # sympy, ~8 s loaded
 def test_K_invariant_under_reparametrisation_and_rigid_motion(saddle, rng):
     G = saddle
     # rotation with rational entries (Cayley transform of a skew matrix) plus a translation
