@@ -47,10 +47,17 @@ def chromium_path():
 
 
 @pytest.fixture(scope="session")
-def browser(tmp_path_factory):
-    """Headless Debian Chromium driven by Playwright (never a downloaded browser)."""
+def pw():
+    """The one Playwright driver of the session (a second sync driver cannot start while one runs)."""
     from playwright.sync_api import sync_playwright
 
+    with sync_playwright() as p:
+        yield p
+
+
+@pytest.fixture(scope="session")
+def browser(tmp_path_factory, pw):
+    """Headless Debian Chromium driven by Playwright (never a downloaded browser)."""
     exe = chromium_path()
     if exe is None:
         pytest.fail("Chromium is not installed: run `make test`, which installs it", pytrace=False)
@@ -58,8 +65,7 @@ def browser(tmp_path_factory):
     args = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
             "--disable-background-networking", "--disable-component-update", "--disable-sync",
             "--allow-file-access-from-files", "--use-gl=swiftshader", "--enable-unsafe-swiftshader"]
-    with sync_playwright() as p:
-        context = p.chromium.launch_persistent_context(str(profile), executable_path=exe, headless=True,
-                                                       args=args, viewport={"width": 1200, "height": 900})
-        yield context
-        context.close()
+    context = pw.chromium.launch_persistent_context(str(profile), executable_path=exe, headless=True,
+                                                    args=args, viewport={"width": 1200, "height": 900})
+    yield context
+    context.close()

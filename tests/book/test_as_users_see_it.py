@@ -131,18 +131,15 @@ def check_phone(browser_type_launch, html, page):
 
 
 @pytest.fixture(scope="module")
-def plain(tmp_path_factory):
-    from playwright.sync_api import sync_playwright
-
+def plain(tmp_path_factory, pw):
     from .conftest import chromium_path
 
-    with sync_playwright() as p:
-        def launch(**options):
-            profile = tmp_path_factory.mktemp("plain-profile")
-            options.setdefault("viewport", {"width": 1200, "height": 900})
-            return p.chromium.launch_persistent_context(str(profile), executable_path=chromium_path(),
-                                                        headless=True, args=ARGS, accept_downloads=True, **options)
-        yield launch
+    def launch(**options):
+        profile = tmp_path_factory.mktemp("plain-profile")
+        options.setdefault("viewport", {"width": 1200, "height": 900})
+        return pw.chromium.launch_persistent_context(str(profile), executable_path=chromium_path(),
+                                                     headless=True, args=ARGS, accept_downloads=True, **options)
+    return launch
 
 
 @pytest.fixture(scope="module")

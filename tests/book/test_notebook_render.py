@@ -31,17 +31,14 @@ MATHJAX3 = ("<script>window.MathJax = {tex: {inlineMath: [['$', '$'], ['\\\\(', 
 
 
 @pytest.fixture(scope="module")
-def tab(tmp_path_factory):
-    from playwright.sync_api import sync_playwright
-
-    with sync_playwright() as p:
-        context = p.chromium.launch_persistent_context(str(tmp_path_factory.mktemp("profile")), headless=True,
-                                                       executable_path=chromium_path(), args=ARGS)
-        page = context.new_page()
-        page.route("**/*", lambda route: route.continue_() if route.request.url.startswith(("file:", "data:", "about:"))
-                   else route.abort())
-        yield page
-        context.close()
+def tab(tmp_path_factory, pw):
+    context = pw.chromium.launch_persistent_context(str(tmp_path_factory.mktemp("profile")), headless=True,
+                                                    executable_path=chromium_path(), args=ARGS)
+    page = context.new_page()
+    page.route("**/*", lambda route: route.continue_() if route.request.url.startswith(("file:", "data:", "about:"))
+               else route.abort())
+    yield page
+    context.close()
 
 
 def _export(nb, path):
