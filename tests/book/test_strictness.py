@@ -47,7 +47,7 @@ DEFECTS = {
 }
 
 
-def _build(tmp_path, extra):
+def _build(tmp_path, extra, env=None):
     book = tmp_path / "book"
     book.mkdir(parents=True)
     shutil.copy(ROOT / "_config.yml", tmp_path / "_config.yml")
@@ -58,7 +58,7 @@ def _build(tmp_path, extra):
     (tmp_path / "_build" / ".views").mkdir(parents=True)
     (tmp_path / "_toc.yml").write_text("format: jb-book\nroot: book/intro\n")
     (book / "intro.md").write_text(HEADER + extra)
-    proc = subprocess.run(jb.jupyter_book_cmd("."), cwd=tmp_path, env=jb.book_env(),
+    proc = subprocess.run(jb.jupyter_book_cmd("."), cwd=tmp_path, env=jb.book_env(env),
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     return proc.returncode, proc.stdout
 
