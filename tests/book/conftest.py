@@ -57,14 +57,15 @@ def pw():
 
 @pytest.fixture(scope="session")
 def browser(tmp_path_factory, pw):
-    """Headless Debian Chromium driven by Playwright (never a downloaded browser)."""
+    """Headless Debian Chromium driven by Playwright (never a downloaded browser), as a student runs it: no
+    --allow-file-access-from-files or other relaxed security (the swiftshader flags only give WebGL without a GPU)."""
     exe = chromium_path()
     if exe is None:
         pytest.fail("Chromium is not installed: run `make test`, which installs it", pytrace=False)
     profile = tmp_path_factory.mktemp("chromium-profile")
     args = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
             "--disable-background-networking", "--disable-component-update", "--disable-sync",
-            "--allow-file-access-from-files", "--use-gl=swiftshader", "--enable-unsafe-swiftshader"]
+            "--use-gl=swiftshader", "--enable-unsafe-swiftshader"]
     context = pw.chromium.launch_persistent_context(str(profile), executable_path=exe, headless=True,
                                                     args=args, viewport={"width": 1200, "height": 900})
     yield context
