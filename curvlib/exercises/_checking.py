@@ -8,11 +8,43 @@ mistake.
 
 import contextlib
 import functools
+import os
+import traceback
 import types
 
 import numpy as np
 
 import curvlib
+
+
+class CheckFailed(AssertionError):
+    """A checker's verdict: an AssertionError whose message is the whole diagnosis.
+
+    In IPython and Jupyter (``_render_traceback_``) it shows as its message
+    alone, without the checker's frames, whose source lines would show the
+    oracle; when the student's own function raised, the frames of the
+    student's code come first, then the diagnosis. Elsewhere it is an
+    ordinary AssertionError.
+
+    >>> err = CheckFailed("check_x: wrong")
+    >>> err._render_traceback_()
+    ['AssertionError: check_x: wrong']
+    """
+
+    def _render_traceback_(self):
+        lines = []
+        cause = self.__cause__
+        if cause is not None and cause.__traceback__ is not None:
+            here = os.path.dirname(os.path.abspath(__file__))
+            frames = [f for f in traceback.extract_tb(cause.__traceback__)
+                      if not os.path.abspath(f.filename).startswith(here + os.sep)]
+            if frames:
+                lines.append("Traceback of your function (most recent call last):")
+                lines.extend(s.rstrip("\n") for s in traceback.format_list(frames))
+                lines.extend(s.rstrip("\n") for s in traceback.format_exception_only(type(cause), cause))
+                lines.append("")
+        first, *rest = str(self).splitlines() or [""]
+        return lines + [f"AssertionError: {first}"] + rest
 
 
 class _Mesh(types.SimpleNamespace):
@@ -130,32 +162,36 @@ def _run(check, fn, forbidden, mesh, *args):
     """Call ``fn(mesh.V.copy(), mesh.F.copy(), *args)`` with `forbidden` switched off; helpful errors."""
     name = _static_shortcut(fn, forbidden)
     if name:
-        raise AssertionError(_shortcut_message(check, name))
+        raise CheckFailed(_shortcut_message(check, name))
     with _Switch(forbidden) as switch:
         try:
-            return fn(mesh.V.copy(), mesh.F.copy(), *args)
+            out = fn(mesh.V.copy(), mesh.F.copy(), *args)
         except NotImplementedError:
-            raise AssertionError(f"{check}: not implemented yet (the stub raises NotImplementedError); "
-                                 "write the body of the function and check again") from None
+            raise CheckFailed(f"{check}: not implemented yet (the stub raises NotImplementedError); "
+                              "write the body of the function and check again") from None
         except Exception as err:
             name = switch.hit(err)
             if name:
-                raise AssertionError(_shortcut_message(check, name)) from None
-            raise AssertionError(f"{check}: your function raised {type(err).__name__}: {err} "
-                                 f"on the mesh '{mesh.name}' ({len(mesh.V)} vertices, {len(mesh.F)} faces)") from err
+                raise CheckFailed(_shortcut_message(check, name)) from None
+            raise CheckFailed(f"{check}: your function raised {type(err).__name__}: {err} "
+                              f"on the mesh '{mesh.name}' ({len(mesh.V)} vertices, {len(mesh.F)} faces)") from err
+    if out is None:
+        raise CheckFailed(f"{check}: your function returned None on the mesh '{mesh.name}': it must return "
+                          "its result (is the `return` statement missing, or does it only print?)")
+    return out
 
 
 def _as_array(check, got, shape, what, mesh):
     try:
         got = np.asarray(got, dtype=np.float64)
     except (TypeError, ValueError) as err:
-        raise AssertionError(f"{check}: {what} must be a float array of shape {shape}; "
+        raise CheckFailed(f"{check}: {what} must be a float array of shape {shape}; "
                              f"on the mesh '{mesh.name}' got {type(got).__name__} ({err})") from None
     if got.shape != shape:
         hint = ""
         if got.size == np.prod(shape) and got.ndim == len(shape) and sorted(got.shape) == sorted(shape):
             hint = " (transposed?)"
-        raise AssertionError(f"{check}: {what} must have shape {shape}; on the mesh '{mesh.name}' got "
+        raise CheckFailed(f"{check}: {what} must have shape {shape}; on the mesh '{mesh.name}' got "
                              f"{got.shape}{hint}")
     return got
 
@@ -206,4 +242,4 @@ def _compare(check, got, expected, mesh, *, what, where="vertex", tol=1e-8, vari
         hints.extend(extra_hints)
     if hints:
         lines.append("Likely cause: " + "; ".join(hints))
-    raise AssertionError("\n".join(lines))
+    raise CheckFailed("\n".join(lines))

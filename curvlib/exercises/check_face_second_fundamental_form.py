@@ -4,7 +4,7 @@ import numpy as np
 
 import curvlib
 
-from ._checking import _as_array, _compare, _meshes, _run
+from ._checking import CheckFailed, _as_array, _compare, _meshes, _run
 
 __all__ = ["check_face_second_fundamental_form"]
 
@@ -86,10 +86,10 @@ def check_face_second_fundamental_form(fn):
         expected = curvlib.face_second_fundamental_forms(V, F, normals=N).II
         asym = np.abs(got[:, 0, 1] - got[:, 1, 0]).max()
         if asym > 1e-8 * np.abs(expected).max():
-            raise AssertionError(f"{check}: II is not symmetric on the mesh '{mesh.name}' (largest "
-                                 f"|II[0,1] - II[1,0]| = {asym:.3g}).\nLikely cause: the four entries solved "
-                                 "independently; II is symmetric, so solve the six equations for the three "
-                                 "unknowns (e, f, g) by least squares (erratum 8 on the book's errata page)")
+            raise CheckFailed(f"{check}: II is not symmetric on the mesh '{mesh.name}' (largest "
+                              f"|II[0,1] - II[1,0]| = {asym:.3g}).\nLikely cause: the four entries solved "
+                              "independently; II is symmetric, so solve the six equations for the three "
+                              "unknowns (e, f, g) by least squares (erratum 8 on the book's errata page)")
         flip_f = np.array([[1.0, -1.0], [-1.0, 1.0]])
         variants = [
             ("a sign flip: with curvlib's II = v . dn(w) and outward faces a sphere has II = +I/R; the second "

@@ -4,7 +4,7 @@ import numpy as np
 
 import curvlib
 
-from ._checking import _as_array, _compare, _meshes, _run
+from ._checking import CheckFailed, _as_array, _compare, _meshes, _run
 
 __all__ = ["check_taubin_tensor"]
 
@@ -78,9 +78,9 @@ def check_taubin_tensor(fn):
         V, F = mesh.V, mesh.F
         out = _run(check, fn, _FORBIDDEN + (_taubin_variant,), mesh)
         if not (isinstance(out, (tuple, list)) and len(out) == 2):
-            raise AssertionError(f"{check}: return the pair (kmin, kmax) of (n,) arrays; on the mesh "
-                                 f"'{mesh.name}' got {type(out).__name__}"
-                                 + (f" of length {len(out)}" if hasattr(out, "__len__") else ""))
+            raise CheckFailed(f"{check}: return the pair (kmin, kmax) of (n,) arrays; on the mesh "
+                              f"'{mesh.name}' got {type(out).__name__}"
+                              + (f" of length {len(out)}" if hasattr(out, "__len__") else ""))
         got = np.stack([_as_array(check, k, (len(V),), name, mesh) for k, name in zip(out, ("kmin", "kmax"))], 1)
         c = curvlib.taubin_curvature(V, F)
         expected = np.stack([c.kmin, c.kmax], axis=1)
