@@ -46,16 +46,31 @@ def test_launch_buttons(tmp_path):
 
 
 def test_binder_postbuild_writes_a_notebook_beside_every_page(tmp_path):
-    """Run the notebook step of binder/postBuild on a copy of the pages."""
-    steps = [line for line in (ROOT / "binder" / "postBuild").read_text().splitlines() if line.startswith("jupytext ")]
-    assert steps == ["jupytext --to ipynb book/*.md"], steps
-    shutil.copytree(ROOT / "book", tmp_path / "book", ignore=shutil.ignore_patterns("_*", "*.bib"))
+    """Run binder/postBuild (all but its pip step) on a copy of the repository: real notebooks, as `make notebooks` writes."""
+    import nbformat
+
+    steps = (ROOT / "binder" / "postBuild").read_text().splitlines()
+    assert not any(line.startswith("jupytext") for line in steps), "plain jupytext leaves MyST in the notebooks"
+    assert shlex.split("pip install --no-deps -e .") == shlex.split(next(l for l in steps if l.startswith("pip ")))
+    assert "-r ../requirements.txt" in (ROOT / "binder" / "requirements.txt").read_text()
+    for name in ("book", "scripts"):
+        shutil.copytree(ROOT / name, tmp_path / name, ignore=shutil.ignore_patterns("*.ipynb", "__pycache__"))
+    for name in ("_config.yml", "_toc.yml"):
+        shutil.copy(ROOT / name, tmp_path / name)
+    script = "\n".join(line for line in steps if not line.startswith("pip "))
     bindir = pathlib.Path(sys.executable).parent
     env = dict(os.environ, PATH=f"{bindir}{os.pathsep}{os.environ.get('PATH', '')}")
-    subprocess.run(["bash", "-c", steps[0]], cwd=tmp_path, env=env, check=True, capture_output=True)
+    proc = subprocess.run(["bash", "-c", script], cwd=tmp_path, env=env, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-3000:]
     pages = sorted(p.stem for p in (ROOT / "book").glob("*.md"))
     made = sorted(p.stem for p in (tmp_path / "book").glob("*.ipynb"))
     assert made == pages and len(pages) >= 15
-    assert "-r ../requirements.txt" in (ROOT / "binder" / "requirements.txt").read_text()
-    assert shlex.split("pip install --no-deps -e .") == \
-        shlex.split(next(l for l in (ROOT / "binder" / "postBuild").read_text().splitlines() if l.startswith("pip ")))
+    assert sorted(p.stem for p in (tmp_path / "student" / "book").glob("*.ipynb"))      # the student edition too
+    for page in pages:
+        nb = nbformat.read(str(tmp_path / "book" / f"{page}.ipynb"), as_version=4)
+        markdown = "\n".join(c.source for c in nb.cells if c.cell_type == "markdown")
+        assert not re.search(r"^(```|:::)\{", markdown, flags=re.M), f"{page}: a MyST directive left in the notebook"
+        assert not re.search(r"\{(doc|ref|cite:p|prf:ref)\}`", markdown), f"{page}: a MyST role left in the notebook"
+        assert "curvlib-macros" in nb.cells[0].metadata.get("tags", []), f"{page}: the book's macros are not defined"
+    exercises = nbformat.read(str(tmp_path / "book" / "exercises.ipynb"), as_version=4)
+    assert any("curvlib-check" in c.metadata.get("tags", []) for c in exercises.cells), "no check cell"
