@@ -1,4 +1,4 @@
-"""Read triangle meshes from OBJ, PLY, OFF and STL files (numpy only)."""
+"""Read triangle meshes from OBJ, PLY, OFF, STL (numpy only), VTK (.vtk, .vtp) and glTF/GLB files."""
 
 import pathlib
 import re
@@ -16,6 +16,8 @@ __all__ = ["read_mesh", "MESH_FORMATS", "ReadInfo"]
 
 #: File extensions :func:`read_mesh` and :func:`write_mesh` know.
 MESH_FORMATS = ("obj", "ply", "off", "stl")
+#: Extensions :func:`read_mesh` also reads (through VTK and trimesh, imported only then).
+READ_ONLY_FORMATS = ("vtk", "vtp", "gltf", "glb")
 
 _PLY_TYPES = {
     "char": "i1", "int8": "i1", "uchar": "u1", "uint8": "u1", "short": "i2", "int16": "i2",
@@ -39,11 +41,13 @@ class ReadInfo(NamedTuple):
 
 
 def read_mesh(path, *, point_data=False, merge=True, return_info=False):
-    """Read a triangle mesh from an OBJ, PLY, OFF or STL file.
+    """Read a triangle mesh from an OBJ, PLY, OFF, STL, VTK (.vtk, .vtp) or glTF (.gltf, .glb) file.
 
-    The format is chosen by the extension (case-insensitive). Only numpy is
-    needed: the text formats are parsed by whole blocks of lines (a million
-    faces in about a second), binary PLY and STL directly from the bytes.
+    The format is chosen by the extension (case-insensitive). OBJ, PLY, OFF
+    and STL need only numpy: the text formats are parsed by whole blocks of
+    lines (a million faces in about a second), binary PLY and STL directly
+    from the bytes. VTK files are parsed by VTK's own readers and glTF by
+    trimesh, imported only when such a file is read.
 
     - OBJ: ``v`` and ``f`` lines (indices 1-based, negative = relative, the
       ``v/vt/vn`` forms accepted), ``#`` comments anywhere on a line, ``\\``
@@ -63,7 +67,18 @@ def read_mesh(path, *, point_data=False, merge=True, return_info=False):
     - STL: ASCII and binary (recognised by its size, even if the header
       starts with "solid"; a binary file may carry up to two bytes of
       padding after its last facet). STL stores every triangle with its own
-      three corners: they are always welded (``merge`` does not apply).
+      three corners: they are welded by default; ``merge=False`` keeps the
+      three corners of every facet, as libigl's ``read_triangle_mesh`` does.
+    - VTK: legacy ``.vtk`` (ASCII or binary, ``POLYDATA`` or an
+      ``UNSTRUCTURED_GRID`` of surface cells) and XML ``.vtp`` (any encoding
+      and compression VTK reads), as PyVista saves them. Polygons, quads,
+      pixels and triangle strips become triangles (a strip's triangles
+      alternate so that each keeps the strip's orientation; the ones that
+      repeat a point, which strips use to turn, are not faces and are left
+      out silently); vertex and line cells are ignored; volume cells are a
+      MeshError. One-component point arrays are the point data.
+    - glTF 2.0: ``.glb`` and ``.gltf`` (with embedded or separate buffers),
+      every triangle mesh of the scene placed by its node transforms.
 
     Rules common to every format:
 
@@ -72,7 +87,7 @@ def read_mesh(path, *, point_data=False, merge=True, return_info=False):
       occurrence, as trimesh does on load; files written by tools that split
       vertices at texture seams or per face then give a connected surface.
       With point data, a welded vertex keeps the values of its first copy.
-      ``merge=False`` keeps every vertex of the file (except in STL).
+      ``merge=False`` keeps every vertex of the file.
     - Faces that list a vertex twice (``f 1 1 2``, common after decimation,
       or created by welding) are **dropped with a** :class:`MeshWarning`
       naming how many and the first (a repeated corner next to itself in a
@@ -90,8 +105,9 @@ def read_mesh(path, *, point_data=False, merge=True, return_info=False):
     path : str or os.PathLike
         The file.
     point_data : bool, optional
-        Also return the per-vertex properties of a PLY file (an empty dict
-        for the other formats).
+        Also return the per-vertex properties of a PLY file, or the
+        one-component point arrays of a VTK file (an empty dict for the
+        other formats).
     merge : bool, optional
         Weld exactly coincident vertices (default True).
     return_info : bool, optional
@@ -114,7 +130,9 @@ def read_mesh(path, *, point_data=False, merge=True, return_info=False):
         Naming the file, and the line (text formats) or what is missing
         (binary formats), for an unknown extension, an empty or truncated
         file, a malformed header or line, a polygon with fewer than three
-        corners, an index out of range, or a mesh without faces.
+        corners, an index out of range, or a mesh without faces. For VTK
+        and glTF files, the reader's own complaint (VTK's messages are
+        captured, not printed), or a count too large for the file.
     FileNotFoundError
         If there is no such file.
 
@@ -141,6 +159,18 @@ def read_mesh(path, *, point_data=False, merge=True, return_info=False):
     are the one place where a loop over records remains: nothing locates
     record k without reading every count before it.
 
+    VTK and glTF are read through the libraries that own them, measured in
+    the same benchmark: VTK's legacy and XML readers are the reference
+    implementation of formats with many encodings (base64, zlib, appended
+    data, two versions of the cell layout), and its binary ``.vtk`` reader
+    is faster than any numpy parse. VTK reads GLB about twice as fast as
+    trimesh, but trimesh parses glTF in Python and numpy, so a malformed
+    file ends in an exception that curvlib turns into a MeshError instead
+    of in compiled code; that weighed more. VTK is guarded: counts larger
+    than the file are rejected before VTK allocates for them, and its
+    messages (it reports a malformed file on stderr, often returning part
+    of the data) are captured and raised as the MeshError.
+
     Examples
     --------
     >>> import pathlib, tempfile, curvlib
@@ -159,8 +189,9 @@ def read_mesh(path, *, point_data=False, merge=True, return_info=False):
     """
     path = pathlib.Path(path)
     ext = path.suffix.lower().lstrip(".")
-    if ext not in MESH_FORMATS:
-        raise MeshError(f"{path}: unknown mesh format {path.suffix!r}; read_mesh knows .{', .'.join(MESH_FORMATS)}")
+    if ext not in MESH_FORMATS + READ_ONLY_FORMATS:
+        raise MeshError(f"{path}: unknown mesh format {path.suffix!r}; read_mesh knows "
+                        f".{', .'.join(MESH_FORMATS + READ_ONLY_FORMATS)}")
     raw = path.read_bytes()
     if not raw.strip():
         raise MeshError(f"{path}: the file is empty")
@@ -171,7 +202,10 @@ def read_mesh(path, *, point_data=False, merge=True, return_info=False):
         V, flat, counts, lines = _read_off(path, raw)
     elif ext == "stl":
         V, flat, counts, lines = _read_stl(path, raw)
-        merge = True
+    elif ext in ("vtk", "vtp"):
+        V, flat, counts, lines, data = _read_vtk(path, raw, ext)
+    elif ext in ("gltf", "glb"):
+        V, flat, counts, lines = _read_gltf(path)
     else:
         V, flat, counts, lines, data = _read_ply(path, raw)
     V, F, data, info = _finish(path, V, flat, counts, lines, data, merge, stl=ext == "stl")
@@ -200,10 +234,12 @@ def _finish(path, V, flat, counts, lines, data, merge, stl=False):
         if bad.any():
             k = int(np.searchsorted(np.cumsum(counts), np.flatnonzero(bad)[0], side="right"))
             raise MeshError(f"{loc(k)}: face refers to a vertex that does not exist (the file has {nfile} vertices)")
-    try:
-        V = _check_vertices(V)
-    except MeshError as err:
-        raise MeshError(f"{path}: {err}") from None
+    corners32 = V.dtype == np.float32   # binary STL's corners (finite): welded on their float32 bits first
+    if not corners32:
+        try:
+            V = _check_vertices(V)
+        except MeshError as err:
+            raise MeshError(f"{path}: {err}") from None
     vmap = np.arange(nfile)
     merged, file_flat = 0, flat
     if merge and nfile:
@@ -213,6 +249,11 @@ def _finish(path, V, flat, counts, lines, data, merge, stl=False):
             V = V[keep]
             data = {k: v[keep] for k, v in data.items()}
             flat = vmap[flat]
+    if corners32:   # only the distinct corners are converted to float64 and checked
+        try:
+            V = _check_vertices(V.astype(np.float64))
+        except MeshError as err:
+            raise MeshError(f"{path}: {err}") from None
     flat2, counts2, kept, shortened = drop_repeated_corners(flat, counts)
     dropped = mfile - len(kept)
     if dropped or shortened.any():
@@ -488,13 +529,13 @@ def _read_stl(path, raw):
             size = 84 + 50 * m
         if size <= len(raw) <= size + 2:   # up to two bytes of padding after the last facet
             rec = np.frombuffer(raw, dtype=_STL_REC, count=m, offset=84)
-            with np.errstate(invalid="ignore"):   # a signalling NaN: NaN, reported below
-                P = rec["p"].astype(np.float64)
-            if not np.isfinite(P).all():
-                raise MeshError(f"{path}: binary STL with non-finite coordinates in facets {_some(np.flatnonzero(~np.isfinite(P).all(axis=(1, 2))))}")
+            P = np.ascontiguousarray(rec["p"]).reshape(-1, 3)   # float32, welded as such (see _finish)
+            good = np.isfinite(P).all(axis=1)
+            if not good.all():
+                raise MeshError(f"{path}: binary STL with non-finite coordinates in facets {_some(np.unique(np.flatnonzero(~good) // 3))}")
             if m == 0:
                 raise MeshError(f"{path}: binary STL with 0 facets: the file has no faces")
-            return P.reshape(-1, 3), np.arange(3 * m), np.full(m, 3), None
+            return P, np.arange(3 * m), np.full(m, 3), None
     if not text:
         if len(raw) >= 84:
             m = int(np.frombuffer(raw, dtype="<u4", count=1, offset=80)[0])
@@ -745,3 +786,199 @@ def _ply_list_records(path, body, off, name, count, props, bo):
         vals = np.frombuffer(buf[pos[:, None] + np.arange(dt.itemsize)].tobytes(), dtype=dt)
         cols[j] = vals if ln is None else (vals.astype(np.int64), ln)
     return cols, off
+
+
+# ---------------------------------------------------------------------------------------------
+# VTK (.vtk legacy, .vtp XML) through VTK's own readers; glTF/GLB through trimesh
+
+#: VTK cell types read as polygons (their points in cyclic order), strips, and cells that are not
+#: faces (vertices and lines: ignored, as OBJ ``l`` lines are).
+_VTK_POLYGONS = (5, 7, 9)          # triangle, polygon, quad
+_VTK_PIXEL, _VTK_STRIP = 8, 6      # pixel: corners (0, 1, 3, 2) in cyclic order
+_VTK_NOT_FACES = (1, 2, 3, 4)      # vertex, poly-vertex, line, poly-line
+
+
+def _vtk_counts_fit(path, raw, ext):
+    """Reject counts that cannot fit in the file before VTK allocates for them.
+
+    Every count in a legacy header line (``POINTS n``, ``POLYGONS n size``,
+    ``POINT_DATA n``...) or an XML ``NumberOf...="n"`` attribute is at most
+    the number of bytes in the file (for XML, times 1100: zlib compresses a
+    zero-filled array at most about 1030 : 1).
+    """
+    if ext == "vtk":
+        keys = (b"POINTS", b"POLYGONS", b"TRIANGLE_STRIPS", b"VERTICES", b"LINES", b"CELLS", b"CELL_TYPES",
+                b"POINT_DATA", b"CELL_DATA", b"OFFSETS", b"CONNECTIVITY")
+        marks, limit = [b"\n" + k + b" " for k in keys], len(raw)
+    else:
+        marks, limit = [b"NumberOf"], 1100 * len(raw)
+    text = b"\n" + raw
+    for mark in marks:   # bytes.find: a scan at memchr speed, also over binary data
+        i = text.find(mark)
+        while i >= 0:
+            skip = 1 if ext == "vtk" else 0        # the newline that starts a legacy mark
+            line = text[i + skip:i + skip + 200].split(b"\n", 1)[0]
+            if ext == "vtk":                     # POLYGONS 1681 5040: the numbers after the keyword
+                nums = re.findall(rb"\d+", line)[:2]
+            else:                                # NumberOfPoints="842": the quoted value
+                nums = re.findall(rb'^\w+="(\d+)"', line)
+                line = line.split(b" ", 1)[0]
+            big = [int(x) for x in nums if len(x) > 15 or int(x) > limit]
+            if big:
+                raise MeshError(f"{path}: {line.decode('ascii', 'replace').strip()!r} announces {big[0]} values, "
+                                f"more than a file of {len(raw)} bytes can hold (truncated or corrupt?)")
+            i = text.find(mark, i + 1)
+
+
+def _vtk_run(path, reader):
+    """reader.Update() with VTK's messages captured instead of printed; a MeshError if VTK reported any.
+
+    VTK readers report a malformed file through its output window and
+    logger (printed on stderr) and often still return part of the data.
+    While reading, curvlib swaps in a string output window and mutes the
+    logger's stderr output, and treats any error or warning text as a
+    failure to read.
+    """
+    from vtkmodules.vtkCommonCore import vtkLogger, vtkOutputWindow, vtkStringOutputWindow
+
+    prev_window, window = vtkOutputWindow.GetInstance(), vtkStringOutputWindow()
+    prev_verbosity = vtkLogger.GetCurrentVerbosityCutoff()
+    vtkOutputWindow.SetInstance(window)
+    vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
+    try:
+        reader.SetFileName(str(path))
+        reader.Update()
+    finally:
+        vtkOutputWindow.SetInstance(prev_window)
+        vtkLogger.SetStderrVerbosity(prev_verbosity)
+    text = window.GetOutput()
+    if isinstance(text, bytes):   # VTK hands back bytes when the message quotes non-UTF-8 file content
+        text = text.decode("utf-8", "replace")
+    if text.strip() or reader.GetErrorCode():
+        lines = [ln.strip() for ln in text.splitlines()]
+        msg = next((ln.split("): ", 1)[-1] for ln in lines if ln and not ln.startswith(("ERROR:", "Warning:", "Generic Warning:"))), "")
+        raise MeshError(f"{path}: VTK cannot read the file: {msg or f'error code {reader.GetErrorCode()}'}")
+    return reader.GetOutput()
+
+
+def _cell_array(path, cells, what):
+    """(flat, counts) of a vtkCellArray, checked (offsets from 0, non-decreasing, ending at the connectivity)."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    if cells is None or cells.GetNumberOfCells() == 0:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64)
+    off = vtk_to_numpy(cells.GetOffsetsArray()).astype(np.int64)
+    con = vtk_to_numpy(cells.GetConnectivityArray()).astype(np.int64)
+    counts = np.diff(off)
+    if off[0] != 0 or off[-1] != len(con) or (counts < 0).any():
+        raise MeshError(f"{path}: inconsistent {what} offsets (they must rise from 0 to the {len(con)} point ids)")
+    return con, counts
+
+
+def _strip_triangles(path, flat, counts):
+    """Triangles of triangle strips, in VTK's order (every other triangle swapped to keep the orientation).
+
+    Triangles of a strip that repeat a point are how strips restart or
+    turn: they are not faces, and are left out without a warning.
+    """
+    if len(counts) == 0:
+        return np.zeros((0, 3), np.int64)
+    if (counts < 3).any():
+        k = int(np.flatnonzero(counts < 3)[0])
+        raise MeshError(f"{path}: triangle strip {k} has {int(counts[k])} points; a strip needs at least 3")
+    starts = np.cumsum(counts) - counts
+    ntri = counts - 2
+    j = np.arange(int(ntri.sum())) - np.repeat(np.cumsum(ntri) - ntri, ntri)
+    s = np.repeat(starts, ntri) + j
+    odd = (j % 2).astype(bool)
+    T = np.stack([flat[s + odd], flat[s + ~odd], flat[s + 2]], axis=1)
+    return T[(T[:, 0] != T[:, 1]) & (T[:, 1] != T[:, 2]) & (T[:, 2] != T[:, 0])]
+
+
+def _read_vtk(path, raw, ext):
+    """(V, flat, counts, None, point data) from a legacy .vtk (polydata or unstructured grid) or an XML .vtp."""
+    try:
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        from vtkmodules.vtkIOLegacy import vtkGenericDataObjectReader
+        from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    except ImportError:
+        raise ImportError(f"{path}: reading .{ext} files needs VTK (pip install vtk, or pyvista)") from None
+    _vtk_counts_fit(path, raw, ext)
+    if ext == "vtk" and not raw.startswith(b"# vtk DataFile"):
+        raise MeshError(f"{path}: not a legacy VTK file (it does not start with '# vtk DataFile')")
+    if ext == "vtp" and b"<VTKFile" not in raw[:4096]:
+        raise MeshError(f"{path}: not a VTK XML file (no <VTKFile> element)")
+    out = _vtk_run(path, vtkGenericDataObjectReader() if ext == "vtk" else vtkXMLPolyDataReader())
+    kind = out.GetClassName() if out is not None else "nothing"
+    if kind not in ("vtkPolyData", "vtkUnstructuredGrid"):
+        raise MeshError(f"{path}: the file holds a {kind.removeprefix('vtk')} dataset; read_mesh reads "
+                        "POLYDATA and UNSTRUCTURED_GRID surfaces")
+    pts = out.GetPoints()
+    V = vtk_to_numpy(pts.GetData()).astype(np.float64) if pts is not None else np.zeros((0, 3))
+    if V.ndim != 2 or V.shape[1] != 3:
+        raise MeshError(f"{path}: the points are not 3D coordinates (shape {V.shape})")
+    pieces, strips = [], np.zeros((0, 3), np.int64)
+    if kind == "vtkPolyData":
+        pieces.append(_cell_array(path, out.GetPolys(), "polygon"))
+        strips = _strip_triangles(path, *_cell_array(path, out.GetStrips(), "triangle strip"))
+    else:
+        flat, counts = _cell_array(path, out.GetCells(), "cell")
+        types = out.GetCellTypes() if hasattr(out, "GetCellTypes") else out.GetCellTypesArray()   # VTK >= 9.6
+        typ = vtk_to_numpy(types).astype(np.int64) if len(counts) else np.zeros(0, np.int64)
+        if len(typ) != len(counts):
+            raise MeshError(f"{path}: {len(counts)} cells but {len(typ)} cell types")
+        known = np.isin(typ, _VTK_POLYGONS + (_VTK_PIXEL, _VTK_STRIP) + _VTK_NOT_FACES)
+        if not known.all():
+            k = int(np.flatnonzero(~known)[0])
+            raise MeshError(f"{path}: cell {k} has VTK cell type {int(typ[k])}, not a surface cell (volume or "
+                            "higher-order cells: extract the surface first, e.g. with pyvista's extract_surface)")
+        starts = np.cumsum(counts) - counts
+        pix = typ == _VTK_PIXEL
+        if pix.any():
+            if (counts[pix] != 4).any():
+                raise MeshError(f"{path}: a pixel cell needs 4 points")
+            p = starts[pix, None] + np.array([0, 1, 3, 2])
+            flat = flat.copy()
+            flat[starts[pix, None] + np.arange(4)] = flat[p]
+        face = np.isin(typ, _VTK_POLYGONS) | pix
+        corner = np.repeat(face, counts)
+        pieces.append((flat[corner], counts[face]))
+        st = typ == _VTK_STRIP
+        strips = _strip_triangles(path, flat[np.repeat(st, counts)], counts[st])
+    pieces.append((strips.ravel(), np.full(len(strips), 3, np.int64)))
+    flat = np.concatenate([p[0] for p in pieces])
+    counts = np.concatenate([p[1] for p in pieces])
+    data = {}
+    pd = out.GetPointData()
+    for k in range(pd.GetNumberOfArrays() if pd is not None else 0):
+        arr = pd.GetArray(k)
+        if arr is not None and arr.GetNumberOfComponents() == 1 and arr.GetNumberOfTuples() == len(V):
+            data[arr.GetName() or f"array{k}"] = vtk_to_numpy(arr).astype(np.float64)
+    return V, flat, counts, None, data
+
+
+def _read_gltf(path):
+    """(V, flat, counts, None) from a glTF 2.0 file (.gltf with its buffers, or .glb) through trimesh.
+
+    The scene's meshes are placed by their node transforms and concatenated;
+    points and lines primitives are ignored.
+    """
+    try:
+        import trimesh
+    except ImportError:
+        raise ImportError(f"{path}: reading glTF files needs trimesh (pip install trimesh)") from None
+    try:
+        with warnings.catch_warnings(), np.errstate(all="ignore"):
+            warnings.simplefilter("ignore")
+            scene = trimesh.load_scene(str(path), process=False)
+            geoms = [g for g in scene.dump() if isinstance(g, trimesh.Trimesh)]
+            parts = [(np.asarray(g.vertices, np.float64), np.asarray(g.faces, np.int64)) for g in geoms]
+    except (Exception, MemoryError) as err:   # noqa: BLE001 - trimesh raises many kinds on a malformed file
+        detail = str(err).splitlines()[0][:200] if str(err) else ""
+        raise MeshError(f"{path}: cannot read the glTF file ({type(err).__name__}{': ' + detail if detail else ''})") from None
+    if not parts:
+        return np.zeros((0, 3)), np.zeros(0, np.int64), np.zeros(0, np.int64), None
+    shift = np.cumsum([0] + [len(v) for v, _ in parts[:-1]])
+    V = np.concatenate([v.reshape(-1, 3) for v, _ in parts])
+    F = np.concatenate([f.reshape(-1, 3) + s for (_, f), s in zip(parts, shift)])
+    return V, F.ravel(), np.full(len(F), 3, np.int64), None

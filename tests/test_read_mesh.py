@@ -107,7 +107,8 @@ def _err(path, pattern):
 
 
 def test_error_unknown_extension(tmp_path):
-    _err(tmp_path / "m.vtk", r"m\.vtk: unknown mesh format '\.vtk'; read_mesh knows \.obj, \.ply, \.off, \.stl")
+    _err(tmp_path / "m.xyz", r"m\.xyz: unknown mesh format '\.xyz'; read_mesh knows \.obj, \.ply, \.off, \.stl, "
+                             r"\.vtk, \.vtp, \.gltf, \.glb$")
 
 
 def test_error_missing_file_is_file_not_found(tmp_path):
@@ -527,3 +528,180 @@ def test_ply_vertex_element_with_a_list_property(tmp_path):
         np.testing.assert_array_equal(V2, V)
         np.testing.assert_array_equal(F2, F)
         assert data["q"].tolist() == [0, 1, 2, 3] and "uv" not in data
+
+
+# ---- STL like libigl: merge=False keeps the three corners of every facet; float32 welding -------
+
+def test_stl_merge_false_keeps_every_corner_as_libigl_does(tmp_path, sphere):
+    V, F = sphere
+    path = tmp_path / "m.stl"
+    curvlib.write_mesh(path, V, F)
+    V2, F2, info = curvlib.read_mesh(path, merge=False, return_info=True)
+    assert len(V2) == 3 * len(F) and info.merged_vertices == 0 and info.file_vertices == 3 * len(F)
+    np.testing.assert_array_equal(F2, np.arange(3 * len(F)).reshape(-1, 3))
+    np.testing.assert_array_equal(V2[F2], V[F].astype(np.float32))   # float32 corners, converted exactly
+
+
+def test_stl_float32_weld_survives_hash_collisions(tmp_path, sphere, monkeypatch):
+    import importlib
+
+    mv = importlib.import_module("curvlib.merge_vertices")
+    V, F = sphere
+    path = tmp_path / "m.stl"
+    curvlib.write_mesh(path, V, F)
+    expected = curvlib.read_mesh(path)
+    monkeypatch.setattr(mv, "_MIX", (np.uint64(0), np.uint64(0), np.uint64(0)))   # every corner hashes to 0
+    V2, F2 = curvlib.read_mesh(path)
+    np.testing.assert_array_equal(V2, expected[0])
+    np.testing.assert_array_equal(F2, expected[1])
+
+
+# ---- VTK (.vtk, .vtp) and glTF/GLB files as PyVista and trimesh write them ---------------------
+
+pv = pytest.importorskip("pyvista")
+
+
+def _oriented(F):
+    """Triangles as a set of rotations-normalised tuples (orientation kept, starting corner forgotten)."""
+    F = np.asarray(F)
+    r = np.argmin(F, axis=1)
+    G = np.stack([F[np.arange(len(F)), (r + k) % 3] for k in range(3)], axis=1)
+    return sorted(map(tuple, G.tolist()))
+
+
+@pytest.mark.parametrize("ext", ["vtk", "vtp"])
+@pytest.mark.parametrize("binary", [True, False])
+def test_pyvista_sphere_files(tmp_path, ext, binary):
+    s = pv.Sphere()
+    path = tmp_path / f"s.{ext}"
+    s.save(path, binary=binary)
+    V, F = curvlib.read_mesh(path)
+    np.testing.assert_array_equal(V, pv.read(path).points.astype(np.float64))   # what VTK reads, exactly
+    np.testing.assert_array_equal(F, s.regular_faces)                # same triangles, same corner order
+    assert curvlib.mean_curvature(V, F).min() > 0                    # outward: a sphere has H > 0
+
+
+@pytest.mark.parametrize("ext", ["vtk", "vtp"])
+def test_triangle_strips_keep_the_orientation(tmp_path, ext):
+    s = pv.Sphere()
+    strips = s.strip()
+    assert strips.n_strips > 0 and strips.GetNumberOfPolys() == 0
+    strips.save(tmp_path / f"t.{ext}")
+    V, F = curvlib.read_mesh(tmp_path / f"t.{ext}")
+    np.testing.assert_array_equal(V, s.points.astype(np.float64))
+    assert _oriented(F) == _oriented(s.regular_faces)   # every triangle back, each with its own orientation
+
+
+def test_vtk_polygons_point_data_and_merge(tmp_path):
+    plane = pv.Plane(i_resolution=3, j_resolution=2)               # quads, normal +z
+    plane.point_data["h"] = np.arange(plane.n_points, dtype=float)
+    plane.point_data["vec"] = np.ones((plane.n_points, 3))         # 3 components: not point data for curvlib
+    plane.save(tmp_path / "p.vtp")
+    V, F, data = curvlib.read_mesh(tmp_path / "p.vtp", point_data=True)
+    assert len(F) == 2 * 6 and (curvlib.face_normals(V, F)[:, 2] > 0.99).all()
+    assert sorted(data) == ["h"] and (data["h"] == np.arange(plane.n_points)).all()
+    soup = pv.PolyData(plane.points[plane.regular_faces].reshape(-1, 3),
+                       np.hstack([np.full((6, 1), 4), np.arange(24).reshape(6, 4)]))   # every quad its own corners
+    soup.save(tmp_path / "soup.vtk")
+    V2, F2, info = curvlib.read_mesh(tmp_path / "soup.vtk", return_info=True)
+    assert len(V2) == plane.n_points and info.merged_vertices == 24 - 12
+    assert len(curvlib.read_mesh(tmp_path / "soup.vtk", merge=False)[0]) == 24
+
+
+def test_vtk_unstructured_grid_surface_cells(tmp_path):
+    pts = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [2, 0, 0], [2, 1, 0], [3, 0, 0], [3, 1, 0]])
+    cells = [4, 0, 1, 2, 3,     # quad
+             4, 1, 4, 2, 5,     # pixel: corners 0, 1, 3, 2 around (1, 4, 5, 2)
+             3, 4, 6, 7,        # triangle
+             2, 0, 4]           # a line: not a face
+    types = [pv.CellType.QUAD, pv.CellType.PIXEL, pv.CellType.TRIANGLE, pv.CellType.LINE]
+    pv.UnstructuredGrid(cells, types, pts).save(tmp_path / "u.vtk", binary=False)
+    V, F = curvlib.read_mesh(tmp_path / "u.vtk")
+    assert len(F) == 5 and (curvlib.face_normals(V, F)[:, 2] > 0.99).all()   # the pixel read in cyclic order too
+    tet = pv.UnstructuredGrid([4, 0, 1, 2, 3], [pv.CellType.TETRA], np.r_[np.zeros((1, 3)), np.eye(3)])
+    tet.save(tmp_path / "tet.vtk")
+    _err(tmp_path / "tet.vtk", r"tet\.vtk: cell 0 has VTK cell type 10, not a surface cell")
+
+
+def _check_silent(capfd):
+    out, err = capfd.readouterr()
+    assert err == "" and out == "", (out, err)   # VTK's messages become the MeshError, not text on stderr
+
+
+@pytest.mark.parametrize("name", ["s.vtk", "a.vtk", "s.vtp", "a.vtp"])
+def test_truncated_vtk_files_are_mesh_errors_without_output(tmp_path, capfd, name):
+    s = pv.Sphere()
+    path = tmp_path / name
+    s.save(path, binary=name.startswith("s"))
+    raw = path.read_bytes()
+    path.write_bytes(raw[: len(raw) // 2])      # VTK's legacy reader returns part of the data, with a message
+    capfd.readouterr()
+    with pytest.raises(MeshError, match=rf"{name.replace('.', r'[.]')}: VTK cannot read the file: \S"):
+        curvlib.read_mesh(path)
+    _check_silent(capfd)
+
+
+def test_vtk_counts_too_large_for_the_file_and_other_datasets(tmp_path, capfd):
+    s = pv.Sphere()
+    s.save(tmp_path / "s.vtk", binary=False)
+    raw = (tmp_path / "s.vtk").read_bytes()
+    (tmp_path / "h.vtk").write_bytes(raw.replace(b"POINTS 842 float", b"POINTS 100000000000 float"))
+    _err(tmp_path / "h.vtk", r"h\.vtk: 'POINTS 100000000000 float' announces 100000000000 values, more than a file")
+    s.save(tmp_path / "s.vtp")
+    raw = (tmp_path / "s.vtp").read_bytes()
+    (tmp_path / "h.vtp").write_bytes(raw.replace(b'NumberOfPoints="842"', b'NumberOfPoints="4000000000000"'))
+    _err(tmp_path / "h.vtp", r"h\.vtp: 'NumberOfPoints=\"4000000000000\"' announces 4000000000000 values")
+    pv.ImageData(dimensions=(3, 3, 3)).save(tmp_path / "i.vtk")
+    _err(tmp_path / "i.vtk", r"i\.vtk: the file holds a (StructuredPoints|ImageData) dataset; read_mesh reads POLYDATA")
+    (tmp_path / "t.vtk").write_text("not vtk\n")
+    _err(tmp_path / "t.vtk", r"t\.vtk: not a legacy VTK file")
+    pv.PolyData(np.eye(3)).save(tmp_path / "pts.vtp")             # points only: no faces
+    _err(tmp_path / "pts.vtp", r"pts\.vtp: the file has no faces")
+    _check_silent(capfd)
+
+
+trimesh = pytest.importorskip("trimesh")
+
+
+def test_gltf_and_glb_written_by_trimesh(tmp_path, sphere):
+    V, F = sphere
+    tm = trimesh.Trimesh(V, F, process=False)
+    tm.export(tmp_path / "s.glb")
+    files = trimesh.exchange.gltf.export_gltf(tm)                   # a .gltf and its .bin buffers
+    for name, blob in files.items():
+        (tmp_path / name).write_bytes(blob)
+    for path in (tmp_path / "s.glb", tmp_path / "model.gltf"):
+        V2, F2 = curvlib.read_mesh(path)
+        np.testing.assert_array_equal(V2, V.astype(np.float32))     # glTF stores float32
+        np.testing.assert_array_equal(F2, F)
+    split = trimesh.Trimesh(V[F].reshape(-1, 3), np.arange(3 * len(F)).reshape(-1, 3), process=False)
+    split.export(tmp_path / "split.glb")
+    V3, F3, info = curvlib.read_mesh(tmp_path / "split.glb", return_info=True)
+    assert len(V3) == len(V) and info.merged_vertices == 3 * len(F) - len(V)   # welded as the other formats
+
+
+def test_gltf_placed_by_node_transforms_and_malformed(tmp_path, sphere):
+    V, F = sphere
+    scene = trimesh.Scene()
+    shift = np.eye(4)
+    shift[:3, 3] = [5, 0, 0]
+    scene.add_geometry(trimesh.Trimesh(V, F, process=False), transform=shift)
+    scene.add_geometry(trimesh.Trimesh(V, F, process=False))
+    scene.export(tmp_path / "two.glb")
+    V2, F2 = curvlib.read_mesh(tmp_path / "two.glb")
+    assert len(V2) == 2 * len(V) and len(F2) == 2 * len(F)
+    assert np.isclose(V2[:, 0].max(), 5 + V[:, 0].max()) and np.isclose(V2[:, 0].min(), V[:, 0].min())
+    raw = (tmp_path / "two.glb").read_bytes()
+    (tmp_path / "cut.glb").write_bytes(raw[: len(raw) // 2])
+    _err(tmp_path / "cut.glb", r"cut\.glb: cannot read the glTF file \(\w+")
+    (tmp_path / "j.gltf").write_text('{"asset": {"version": "2.0"}, "meshes": [{"primitives": [{"attributes": {"POSITION": 7}}]}]')
+    _err(tmp_path / "j.gltf", r"j\.gltf: cannot read the glTF file")
+
+
+def test_new_formats_do_not_load_vtk_or_trimesh_on_import():
+    import subprocess
+    import sys
+
+    code = ("import sys, curvlib; print(sorted(m for m in ('vtkmodules', 'pyvista', 'trimesh') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
