@@ -1,11 +1,15 @@
 """Property-based fuzzing of read_mesh: mutated files end in a mesh or a MeshError, quickly.
 
 Valid files of every format (OBJ, OFF, PLY ascii and binary of both byte
-orders with face properties, STL binary and ASCII) are mutated by
-hypothesis: truncated, bytes flipped, bytes inserted, counts in headers
-replaced by wrong or huge numbers, non-UTF-8 bytes spliced in. Every read
-must return a valid mesh or raise :class:`curvlib.MeshError`, never another
-exception (a MemoryError from a huge allocation included), within a second.
+orders with face properties, STL binary and ASCII; VTK legacy ASCII and
+binary, with triangle strips and as an unstructured grid, VTK XML ASCII and
+binary, as PyVista writes them; GLB and glTF with embedded buffers, as
+trimesh writes them) are mutated by hypothesis: truncated, bytes flipped,
+bytes inserted, counts in headers replaced by wrong or huge numbers,
+non-UTF-8 bytes spliced in. Every read must return a valid mesh or raise
+:class:`curvlib.MeshError`, never another exception (a MemoryError from a
+huge allocation included) or a crash, within a second, and print nothing
+(VTK's messages become the MeshError).
 """
 
 import time
@@ -45,6 +49,37 @@ def _valid_files():
     frec["c"], frec["i"] = 3, F
     files["ply_be_props"] = ("ply", head + vrec.tobytes() + frec.tobytes())
     files["obj_slashes"] = ("obj", files["obj"][1].replace(b"\nf ", b"\n# c\xe9\nf ").replace(b" 1\n", b" 1/1/1 # x\n"))
+    files.update(_library_files(V, F, d))
+    for name, (ext, data) in files.items():   # warm up: VTK and trimesh are imported on the first read
+        (d / f"warm_{name}.{ext}").write_bytes(data)
+        curvlib.read_mesh(d / f"warm_{name}.{ext}")
+    return files
+
+
+def _library_files(V, F, d):
+    """VTK files written by PyVista, glTF by trimesh (both pinned), each with point data or transforms."""
+    files = {}
+    try:
+        import pyvista as pv
+    except ImportError:   # pragma: no cover - pinned in requirements.txt
+        pv = None
+    if pv is not None:
+        mesh = pv.PolyData.from_regular_faces(V, F)
+        mesh.point_data["h"] = V[:, 0]
+        for name, m, ext, binary in (("vtk_bin", mesh, "vtk", True), ("vtk_ascii", mesh, "vtk", False),
+                                     ("vtp_bin", mesh, "vtp", True), ("vtp_ascii", mesh, "vtp", False),
+                                     ("vtk_strips", mesh.strip(), "vtk", False),
+                                     ("vtk_grid", mesh.cast_to_unstructured_grid(), "vtk", True)):
+            m.save(d / f"{name}.{ext}", binary=binary)
+            files[name] = (ext, (d / f"{name}.{ext}").read_bytes())
+    try:
+        import trimesh
+    except ImportError:   # pragma: no cover - pinned in requirements.txt
+        trimesh = None
+    if trimesh is not None:
+        tm = trimesh.Trimesh(V, F, process=False)
+        files["glb"] = ("glb", tm.export(file_type="glb"))
+        files["gltf_embedded"] = ("gltf", trimesh.exchange.gltf.export_gltf(tm, embed_buffers=True)["model.gltf"])
     return files
 
 
@@ -84,9 +119,9 @@ def mutated(draw):
     return name, ext, bytes(data)
 
 
-@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
 @given(mutated())
-def test_mutated_files_give_a_mesh_or_a_mesh_error(tmp_path_factory, case):
+def test_mutated_files_give_a_mesh_or_a_mesh_error(tmp_path_factory, capfd, case):
     name, ext, data = case
     path = tmp_path_factory.mktemp("fuzz") / f"m.{ext}"
     path.write_bytes(data)
@@ -100,6 +135,8 @@ def test_mutated_files_give_a_mesh_or_a_mesh_error(tmp_path_factory, case):
     else:
         curvlib.check_mesh(V, F)
     assert time.perf_counter() - t < LIMIT, name
+    out, err = capfd.readouterr()
+    assert out == "" and err == "", (name, out, err)
 
 
 @pytest.mark.parametrize("name", sorted(FILES))
