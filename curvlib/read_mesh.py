@@ -530,8 +530,8 @@ def _read_stl(path, raw):
         if size <= len(raw) <= size + 2:   # up to two bytes of padding after the last facet
             rec = np.frombuffer(raw, dtype=_STL_REC, count=m, offset=84)
             P = np.ascontiguousarray(rec["p"]).reshape(-1, 3)   # float32, welded as such (see _finish)
-            good = np.isfinite(P).all(axis=1)
-            if not good.all():
+            if m and not (np.isfinite(P.min()) and np.isfinite(P.max())):   # NaN propagates through min and max
+                good = np.isfinite(P).all(axis=1)
                 raise MeshError(f"{path}: binary STL with non-finite coordinates in facets {_some(np.unique(np.flatnonzero(~good) // 3))}")
             if m == 0:
                 raise MeshError(f"{path}: binary STL with 0 facets: the file has no faces")
