@@ -14,7 +14,7 @@ export PYVISTA_JUPYTER_BACKEND := static
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 export PIP_DISABLE_PIP_VERSION_CHECK := 1
 
-.PHONY: book test setup setup-test vendor test-lib serve student notebooks lab clean freeze help
+.PHONY: book test setup setup-test vendor test-lib serve student notebooks lab grade clean freeze help
 
 help:
 	@echo "make book   build the book into _build/html (sets everything up first)"
@@ -23,6 +23,7 @@ help:
 	@echo "make student    the student edition (no solutions) into _build/student"
 	@echo "make notebooks  .ipynb of every page, student and instructor, into _build/notebooks"
 	@echo "make lab    the student notebooks in JupyterLab (writes them first)"
+	@echo "make grade SUBMISSIONS=<folder>   run the students' notebooks, write _build/grades/gradebook.csv"
 	@echo "make serve  serve _build/html on http://127.0.0.1:8000"
 	@echo "make clean  remove _build, _vendor (keeps .venv and node_modules)"
 
@@ -68,6 +69,16 @@ notebooks: setup
 lab: notebooks
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/jupyter lab --notebook-dir=_build/notebooks/student/book \
 	  $(if $(filter 0,$(shell id -u)),--allow-root) $(LAB_ARGS)
+
+# grade a class: one folder per student (or loose .ipynb files) in SUBMISSIONS; each notebook runs in a
+# fresh kernel with a time limit; writes gradebook.csv, summary.html, feedback/ and executed/ into GRADE_OUT
+GRADE_OUT ?= _build/grades
+GRADE_TIMEOUT ?= 300
+GRADE_JOBS ?= 1
+grade: setup
+	@test -n "$(SUBMISSIONS)" || { echo "usage: make grade SUBMISSIONS=<folder> [GRADE_TIMEOUT=seconds] [GRADE_JOBS=n] [GRADE_OUT=folder]"; exit 2; }
+	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python scripts/grade.py "$(SUBMISSIONS)" --out "$(GRADE_OUT)" \
+	  --timeout $(GRADE_TIMEOUT) --jobs $(GRADE_JOBS)
 
 test: setup-test
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python -m pytest
