@@ -41,6 +41,7 @@ sphinx:
   local_extensions:
     curvlib_book: book/_ext
     curvlib_api: book/_ext
+    curvlib_proofs: book/_ext   # definitions and propositions numbered as in the chapter (5.1, ...)
   extra_extensions:
     - sphinx_proof
     - sphinx_exercise
