@@ -40,7 +40,9 @@ in the JSON, and the table in results.md), not assumed:
 * libigl ``principal_curvature`` (quadric fit, default 5-ring): returns
   (PD1, PD2, PV1, PV2) = (max direction, min direction, max value, min
   value); the values are re-sorted so that kmin <= kmax by value, with the
-  sign found on the sphere.
+  sign found on the sphere. Also with ``radius=5, useKring=False``: the
+  vertices within 5 mean edge lengths (libigl scales its radius by the
+  mean edge length), reached through edges.
 * trimesh ``discrete_gaussian_curvature_measure`` /
   ``discrete_mean_curvature_measure``: integrals of K and H over the ball of
   radius r (here ``r = 2 h``, h the mean edge length) around each point, so
@@ -56,6 +58,15 @@ in the JSON, and the table in results.md), not assumed:
   ``compute_curvature_principal_directions_per_vertex`` (methods "Quadric
   Fitting", VCG's default; its "Taubin approximation" gives 0 and "Normal Cycles" an unnormalised value on a sphere), "Min"/"Max
   Curvature", ``autoclean=False`` so the vertex order is kept); pointwise.
+  Also with method "Scale Dependent Quadric Fitting" at its default
+  ``scale`` of 10 % (of the bounding-box diagonal): an unweighted quadric
+  fit to the vertices closer than that to each vertex, the peer that is
+  best on noisy meshes.
+
+Neighbourhoods of the same size. Where a peer fits over a metric ball,
+curvlib's fits run with ``radius=`` set to the same length on the same mesh
+(``radius=5h``, h the mean edge length, for libigl's ball; ``radius=10%
+bbox`` for PyMeshLab's), and the report sets them side by side.
 """
 
 import argparse
@@ -164,6 +175,9 @@ class Peers:
                                                     "H = sign(HN . n) |HN| / 2, HN = -M^-1 L V (= 2 H n)")
             self.available["libigl principal_curvature"] = self.igl_principal
             self.how["libigl principal_curvature"] = "(PV1, PV2) = (max, min) re-sorted by value, times the sphere sign"
+            self.available[IGL_BALL_NAME] = self.igl_principal_ball
+            self.how[IGL_BALL_NAME] = ("principal_curvature(radius=5, useKring=False): ball of 5 mean edge lengths; "
+                                       "(PV1, PV2) re-sorted by value, times the sphere sign")
         except Exception as err:  # pragma: no cover - depends on the machine
             self.missing["libigl"] = repr(err)
         try:
@@ -192,11 +206,12 @@ class Peers:
             self.available["PyMeshLab discrete (Meyer)"] = self.pml_discrete
             self.how["PyMeshLab discrete (Meyer)"] = ("compute_scalar_by_discrete_curvature_per_vertex "
                                                       "Gaussian/Mean, pointwise, times the sphere sign")
-            for m in ("Quadric Fitting",):
+            for m in ("Quadric Fitting", "Scale Dependent Quadric Fitting"):
                 key = f"PyMeshLab {m}"
                 self.available[key] = (lambda V, F, ctx, m=m: self.pml_principal(V, F, ctx, m))
-                self.how[key] = (f"compute_curvature_principal_directions_per_vertex('{m}'), Min/Max Curvature "
-                                 "re-sorted by value, times the sphere sign")
+                scale = f", scale={PML_SCALE:g}% of the bbox diagonal (its default)" if m.startswith("Scale") else ""
+                self.how[key] = (f"compute_curvature_principal_directions_per_vertex('{m}'{scale}), "
+                                 "Min/Max Curvature re-sorted by value (its 'Min' is the larger), times the sphere sign")
         except Exception as err:  # pragma: no cover
             self.missing["pymeshlab"] = repr(err)
 
@@ -221,6 +236,10 @@ class Peers:
     def igl_principal(self, V, F, ctx):
         _, _, pv1, pv2, _ = self.igl.principal_curvature(V, F)
         return from_k(pv1, pv2, self.sign.get("libigl principal_curvature", 1.0))
+
+    def igl_principal_ball(self, V, F, ctx):
+        _, _, pv1, pv2, _ = self.igl.principal_curvature(V, F, radius=int(IGL_BALL), useKring=False)
+        return from_k(pv1, pv2, self.sign.get(IGL_BALL_NAME, 1.0))
 
     def trimesh_ball(self, V, F, ctx):
         tm = self.trimesh.Trimesh(V, F, process=False)
@@ -271,8 +290,11 @@ class Peers:
     def pml_principal(self, V, F, ctx, method):
         ms = self._meshset(V, F)
         out = []
+        extra = {"scale": self.pml.PercentageValue(PML_SCALE)} if method.startswith("Scale") else {}
         for q in ("Min Curvature", "Max Curvature"):
-            ms.compute_curvature_principal_directions_per_vertex(method=method, curvcolormethod=q, autoclean=False)
+            with _quiet_stdout():   # the scale-dependent fit prints its mean neighbourhood size from C++
+                ms.compute_curvature_principal_directions_per_vertex(method=method, curvcolormethod=q,
+                                                                     autoclean=False, **extra)
             out.append(ms.current_mesh().vertex_scalar_array().copy())
         assert len(out[0]) == len(V), "pymeshlab changed the vertex count"
         return from_k(out[0], out[1], self.sign.get(f"PyMeshLab {method}", 1.0))
@@ -300,6 +322,30 @@ class Peers:
         return rows
 
 
+IGL_BALL_NAME = "libigl principal_curvature ball 5h"
+
+
+class _quiet_stdout:
+    """Redirect the process's file descriptor 1 (C++ printf) to /dev/null for a block."""
+
+    def __enter__(self):
+        sys.stdout.flush()
+        self.saved = os.dup(1)
+        self.null = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(self.null, 1)
+
+    def __exit__(self, *exc):
+        try:   # flush C's stdout buffer while it still points to /dev/null
+            import ctypes
+            ctypes.CDLL(None).fflush(None)
+        except Exception:  # pragma: no cover - no libc to flush
+            pass
+        os.dup2(self.saved, 1)
+        os.close(self.saved)
+        os.close(self.null)
+        return False
+
+
 def _version(dist):
     try:
         from importlib.metadata import version
@@ -308,12 +354,34 @@ def _version(dist):
         return "?"
 
 
+IGL_BALL = 5.0     # libigl principal_curvature(radius=5, useKring=False): a ball of 5 mean edge lengths
+PML_SCALE = 10.0   # PyMeshLab's default scale of "Scale Dependent Quadric Fitting": % of the bounding-box diagonal
+
+
 def context(V, F):
     e = V[F] - V[np.roll(F, -1, axis=1)]
     rng = np.random.default_rng(0)
     n = len(V)
     subset = np.sort(rng.choice(n, size=min(n, 1000), replace=False))
-    return {"h": float(np.linalg.norm(e, axis=-1).mean()), "subset": subset}
+    h = float(np.linalg.norm(e, axis=-1).mean())   # libigl's getAverageEdge: the mean over the faces' sides
+    diag = float(np.linalg.norm(V.max(axis=0) - V.min(axis=0)))
+    return {"h": h, "subset": subset, "r_igl": IGL_BALL * h, "r_pml": PML_SCALE / 100 * diag}
+
+
+RADII = {"5h": "r_igl", "10% bbox": "r_pml"}
+
+# contenders measured on some variants only: a ball of a tenth of the bounding box averages noise away, and on
+# clean and jittered meshes only adds its O(r^2) bias (both PyMeshLab's fit and curvlib's over the same ball)
+ONLY_ON = {name: ("noise",) for name in ("PyMeshLab Scale Dependent Quadric Fitting", "curvlib quadric radius=10% bbox",
+                                          "curvlib jet radius=10% bbox", "curvlib jet degree=4 radius=10% bbox")}
+
+
+def curvlib_radius(method, which, **options):
+    """curvlib's fit over the same metric ball as a peer: radius = ctx[RADII[which]] on each mesh."""
+    def run(V, F, ctx):
+        c = curvlib.curvature(V, F, method=method, radius=ctx[RADII[which]], **options)
+        return {q: getattr(c, q) for q in QUANTITIES}
+    return run
 
 
 # --------------------------------------------------------------------------- accuracy
@@ -368,6 +436,8 @@ def accuracy(contenders, resolutions, names=None):
                 entry["h"].append(ctx["h"])
                 entry["faces"].append(len(F))
                 for cname, fn in contenders.items():
+                    if vname not in ONLY_ON.get(cname, (vname,)):
+                        continue
                     try:
                         est = fn(V, F, ctx)
                         e = errors(est, mesh, interior, near)
@@ -553,7 +623,7 @@ def report(data, path):
     L = []
     w = L.append
     w("# Curvature benchmark: curvlib against its peers\n")
-    w(f"Generated by `benchmarks/curvature_benchmark.py` on {data['date']} (commit `{data['commit']}`, "
+    w(f"Generated by `benchmarks/curvature_benchmark.py` on {data['date']} (commit {commit_stamp(data)}, "
       f"{data['machine']}). Errors are relative to the largest |k| of each surface "
       "(K relative to its square); RMS over the vertices at the finest resolution "
       f"({acc[next(iter(acc))]['faces'][-1]} faces for the torus-like grids); "
@@ -572,6 +642,11 @@ def report(data, path):
         w(f"| {name} | not installed | skipped: {why} | | |")
     w("")
     w("## Summary: principal curvatures, interior RMS error at the finest resolution (order)\n")
+    few = [c for c in data["contenders"] if c in ONLY_ON]
+    if few:
+        w(f"Measured on the {', '.join(sorted({v for c in few for v in ONLY_ON[c]}))} meshes only (\"—\" elsewhere): "
+          f"{', '.join(few)}; a ball of a tenth of the bounding box averages noise away and on clean or jittered "
+          "meshes only adds the bias of its size.\n")
     keys = list(acc)
     surf = sorted({k.split("/")[0] for k in keys}, key=lambda s: keys.index(f"{s}/clean"))
     for vname in VARIANTS:
@@ -607,7 +682,12 @@ def report(data, path):
                 cells += [f"{bo} {fmt(vo)}", f"{bt} {fmt(vt)}"]
         w("| " + " | ".join(cells) + " |")
     data["verdicts"]["best_curvlib_at_least_best_peer_k"] = bool(verdict)
+    for vname in VARIANTS:
+        cells = [k for k in keys if k.endswith(f"/{vname}")]
+        data["verdicts"][f"best_curvlib_at_least_best_peer_k ({vname})"] = bool(all(
+            best_of(acc, k, ours)[1] <= best_of(acc, k, theirs)[1] * (1 + TIE) for k in cells))
     w("")
+    same_neighbourhood(data, acc, keys, w)
     w("## Convergence on jittered meshes (fitted order of the interior RMS error)\n")
     w("| method | " + " | ".join(f"{s} k / H" for s in surf) + " |")
     w("| --- |" + " --- |" * len(surf))
@@ -690,8 +770,8 @@ def report(data, path):
       "osculating jets converge faster than every one-ring formula: the quartic jet (`jet degree=4`) has the "
       "smallest kmin/kmax error on every clean and jittered surface here but the sphere (where Rusinkiewicz's "
       "fit and the corrected measures are exact to rounding), and the cubic jet, like the quadric, keeps "
-      "converging on jittered meshes. With noise, the 5-ring quadric of curvlib ties libigl's 5-ring fit (the "
-      "same neighbourhood), and curvlib's 4-ring normal cycle is the most accurate on the torus and the saddles.\n")
+      "converging on jittered meshes. With noise, the larger neighbourhood wins: "
+      f"{_noise_winners(acc, keys, ours)}.\n")
     # the long per-surface tables come last, so that a page can include everything above them
     w("## Details per surface and variant (finest resolution; near-bnd = within 2 rings of the boundary)\n")
     for key in keys:
@@ -701,7 +781,10 @@ def report(data, path):
         w("| --- |" + " --- |" * 10)
         for c in data["contenders"]:
             rows = e["methods"].get(c, [])
-            last = rows[-1] if rows else {"error": "missing"}
+            if not rows:
+                w(f"| {c} | not run on this variant |" + " |" * 9)
+                continue
+            last = rows[-1]
             if "error" in last:
                 w(f"| {c} | failed: {last['error'][:60]} |" + " |" * 9)
                 continue
@@ -713,6 +796,53 @@ def report(data, path):
         w("")
     with open(path, "w") as fh:
         fh.write("\n".join(L))
+
+
+# the peers that fit over a neighbourhood of a given size, and curvlib's fits over the same one
+SAME_NEIGHBOURHOOD = {
+    "libigl principal_curvature": ("5-ring", ["curvlib quadric rings=5"]),
+    IGL_BALL_NAME: ("ball of 5 mean edge lengths", ["curvlib quadric radius=5h", "curvlib jet radius=5h"]),
+    "PyMeshLab Scale Dependent Quadric Fitting": (
+        "ball of 10% of the bbox diagonal",
+        ["curvlib quadric radius=10% bbox", "curvlib jet radius=10% bbox", "curvlib jet degree=4 radius=10% bbox"]),
+}
+
+
+def same_neighbourhood(data, acc, keys, w):
+    """Each neighbourhood-fitting peer against curvlib's fits over the same neighbourhood, on the noisy meshes."""
+    pairs = {p: v for p, v in SAME_NEIGHBOURHOOD.items() if p in data["contenders"]}
+    if not pairs:
+        return
+    noisy = [k for k in keys if k.endswith("/noise")]
+    w("## Noisy meshes: each fitting peer against curvlib over the same neighbourhood\n")
+    w("Interior RMS error of kmin, kmax at the finest resolution; the curvlib column is the best of the curvlib fits "
+      "listed for that neighbourhood (same radius, computed on the same mesh). \"yes\" also for a tie within 1%.\n")
+    w("| peer (neighbourhood) | curvlib fits over it | " + " | ".join(k.split("/")[0] for k in noisy) + " |")
+    w("| --- | --- |" + " --- |" * len(noisy))
+    verdict = True
+    for peer, (hood, mine) in pairs.items():
+        mine = [c for c in mine if c in data["contenders"]]
+        cells = []
+        for k in noisy:
+            _, vt = best_of(acc, k, [peer])
+            bo, vo = best_of(acc, k, mine)
+            ok = vo <= vt * (1 + TIE)
+            verdict &= bool(ok)
+            cells.append(f"{fmt(vt)} / {fmt(vo)} ({bo.replace('curvlib ', '') if bo else '—'}) "
+                         f"{'yes' if ok else '**no**'}")
+        w(f"| {peer} ({hood}) | {', '.join(c.replace('curvlib ', '') for c in mine)} | " + " | ".join(cells) + " |")
+    w("\nEach cell: peer / best curvlib fit over the same neighbourhood (which one), curvlib <= peer.\n")
+    data["verdicts"]["noise: curvlib at least the peer over the same neighbourhood"] = bool(verdict)
+
+
+def _noise_winners(acc, keys, ours):
+    """'surface: best curvlib method' over the noisy cells, computed (the notes' last sentence)."""
+    out = []
+    for k in keys:
+        if k.endswith("/noise"):
+            b, _ = best_of(acc, k, ours)
+            out.append(f"{k.split('/')[0]} `{(b or '—').replace('curvlib ', '')}`")
+    return "the most accurate curvlib fit is " + ", ".join(out)
 
 
 def targets(data):
@@ -749,7 +879,11 @@ def main():
     ap.add_argument("--out", default=HERE)
     ap.add_argument("--report-only", action="store_true", help="re-render results.md from results.json")
     ap.add_argument("--merge", action="store_true",
-                    help="keep the parts of an existing results.json that this run skips (--no-timing / --no-accuracy)")
+                    help="keep the parts of an existing results.json that this run skips (--no-timing / --no-accuracy, "
+                         "and with --only the accuracy rows of the other contenders)")
+    ap.add_argument("--only", default=None,
+                    help="comma-separated contender names (exact) whose accuracy rows are measured; with --merge the "
+                         "other rows are kept from results.json (same resolutions)")
     args = ap.parse_args()
     if args.report_only:
         with open(os.path.join(args.out, "results.json")) as fh:
@@ -769,13 +903,19 @@ def main():
     contenders["curvlib quadric rings=5"] = curvlib_method("quadric", rings=5)
     contenders["curvlib normal_cycle rings=4"] = curvlib_method("normal_cycle", rings=4)
     contenders["curvlib jet degree=4"] = curvlib_method("jet", degree=4)
+    # the same metric balls as libigl's (5 mean edge lengths) and PyMeshLab's (10% of the bbox diagonal) fits
+    for which in RADII:
+        contenders[f"curvlib quadric radius={which}"] = curvlib_radius("quadric", which)
+        contenders[f"curvlib jet radius={which}"] = curvlib_radius("jet", which)
+    contenders["curvlib jet degree=4 radius=10% bbox"] = curvlib_radius("jet", "10% bbox", degree=4)
     # the chapter's H and K divided by a third of the adjacent area (VTK's dual cell)
     contenders["curvlib cotan area=barycentric"] = curvlib_method("cotan", area="barycentric")
     contenders["curvlib dihedral area=barycentric"] = curvlib_method("dihedral", area="barycentric")
     contenders.update(peers.available)
+    head = _git("rev-parse", "--short", "HEAD")
     data = {
         "date": time.strftime("%Y-%m-%d %H:%M"),
-        "commit": _git("rev-parse", "--short", "HEAD"),
+        "commits": {"accuracy": head, "timing": head, "rows": {c: head for c in contenders}},
         "machine": f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
                    f"numpy {np.__version__}, scipy {__import__('scipy').__version__}",
         "resolutions": resolutions,
@@ -785,20 +925,54 @@ def main():
         "accuracy": {},
         "timing": {},
     }
+    only = None
+    if args.only:
+        only = [c.strip() for c in args.only.split(",") if c.strip()]
+        unknown = [c for c in only if c not in contenders]
+        if unknown:
+            ap.error(f"--only: unknown contenders {unknown}; known: {list(contenders)}")
     old = {}
     if args.merge and os.path.exists(os.path.join(args.out, "results.json")):
         with open(os.path.join(args.out, "results.json")) as fh:
             old = json.load(fh)
         data["accuracy"], data["timing"] = old.get("accuracy", {}), old.get("timing", {})
         data["verdicts"] = {k: v for k, v in old.get("verdicts", {}).items() if not k.startswith("1M")}
-        data["commit"] = f"{old.get('commit', '?')} (accuracy), {data['commit']} (timing)" \
-            if args.no_accuracy else data["commit"]
+        prev = _commits(old)
+        # one commit per part and per accuracy row, replaced (not appended to) by what this run measures
+        if args.no_accuracy or only:
+            data["commits"]["accuracy"] = prev["accuracy"]
+            data["commits"]["rows"] = {c: prev["rows"].get(c, prev["accuracy"]) for c in old.get("contenders", [])}
+        if args.no_timing:
+            data["commits"]["timing"] = prev["timing"]
+        if only or args.no_accuracy:
+            # the contenders of this run that the old results hold or that this run measures, in this run's order
+            kept = set(old.get("contenders", [])) | set(only or [])
+            data["contenders"] = [c for c in contenders if c in kept] + \
+                [c for c in old.get("contenders", []) if c not in contenders]
+    elif only:
+        ap.error("--only needs --merge (the other rows come from results.json)")
     if not args.no_accuracy:
         log("accuracy and convergence")
-        data["accuracy"] = accuracy(contenders, resolutions)
+        if only:
+            if old.get("resolutions") != resolutions:
+                ap.error(f"--only: results.json has resolutions {old.get('resolutions')}, this run {resolutions}")
+            new = accuracy({c: contenders[c] for c in only}, resolutions)
+            for key, entry in new.items():
+                mine = data["accuracy"].setdefault(key, entry)
+                if mine is not entry:
+                    assert mine["faces"] == entry["faces"], f"{key}: other meshes than results.json's"
+                    mine["methods"].update(entry["methods"])
+                    mine.setdefault("order", {}).update(entry["order"])
+            for c in only:
+                data["commits"]["rows"][c] = head
+        else:
+            data["accuracy"] = accuracy(contenders, resolutions)
+            data["commits"]["accuracy"] = head
+            data["commits"]["rows"] = {c: head for c in contenders}
     if not args.no_timing:
         log("timing")
         data["timing"] = timing(peers, sizes, args.repeats)
+        data["commits"]["timing"] = head
     if data["timing"]:
         targets(data)
     if data["accuracy"]:
@@ -808,6 +982,31 @@ def main():
     log(f"wrote {os.path.join(args.out, 'results.md')} and results.json")
     for k, v in data["verdicts"].items():
         log(f"  {k}: {v}")
+
+
+def _commits(data):
+    """``{"accuracy", "timing", "rows"}`` commits of a results.json, also of the older single ``commit`` string
+    (``"A (accuracy), ... B (timing)"``: its first and its last commit)."""
+    if "commits" in data:
+        return data["commits"]
+    words = str(data.get("commit", "?")).replace(",", " ").split()
+    sha = [w for w in words if not w.startswith("(")] or ["?"]
+    return {"accuracy": sha[0], "timing": sha[-1], "rows": {c: sha[0] for c in data.get("contenders", [])}}
+
+
+def commit_stamp(data):
+    """The report's commit line: one commit for the accuracy, one for the timing, and the rows measured later."""
+    c = _commits(data)
+    later = {}
+    for name in data.get("contenders", []):
+        sha = c["rows"].get(name, c["accuracy"])
+        if sha != c["accuracy"]:
+            later.setdefault(sha, []).append(name)
+    stamp = f"`{c['accuracy']}`" if c["accuracy"] == c["timing"] and not later else \
+        f"`{c['accuracy']}` (accuracy), `{c['timing']}` (timing)"
+    for sha, names in later.items():
+        stamp += f"; the accuracy rows of {', '.join(names)} at `{sha}`"
+    return stamp
 
 
 def _git(*args):
