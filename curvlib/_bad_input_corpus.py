@@ -412,11 +412,11 @@ def check_result(kind, result, V, F):
             continue
         if kind == "curvature_hk" and field in ("dmin", "dmax"):
             continue  # documented: "cotan" and "dihedral" give no directions
-        if kind == "curvature_hk" and len(x) == n:
+        if kind in ("curvature_hk", "gaussian_curvature", "mean_curvature") and len(x) == n:
             unref = np.ones(n, bool)
             unref[F.ravel()] = False
             if not (bad & ~unref).any():
-                continue  # documented: NaN at unreferenced vertices, as the tensor methods
+                continue  # documented: NaN at unreferenced vertices, as every pointwise curvature
         if kind == "face_second_fundamental_forms" and field == "II":
             continue  # documented: NaN on degenerate faces (checked against the mask below)
         if kind in _NAN_WHERE_UNSUPPORTED and len(x) == n:

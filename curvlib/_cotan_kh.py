@@ -180,7 +180,7 @@ def _finish(F, FT, area, S, counts, Hint=None):
     defect = 2.0 * np.pi - S[_THETA]
     boundary = np.bincount(Eu[count == 1].ravel(), minlength=n) > 0
     defect[boundary | ~referenced] = 0.0
-    K, H = np.zeros(n), np.zeros(n)
+    K, H = np.full(n, np.nan), np.full(n, np.nan)   # NaN at unreferenced vertices, as the composable functions
     K[referenced] = defect[referenced] / A[referenced]
     H[referenced] = Hint[referenced] / A[referenced]
     return K, H

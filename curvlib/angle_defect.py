@@ -35,7 +35,11 @@ def angle_defect(V, F):
         angle_defect(V, F).sum() + boundary_geodesic_curvature(V, F).sum()
             == 2 * pi * euler_characteristic(V, F)
 
-    Vertices referenced by no face get 0.
+    Vertices referenced by no face get 0: the defect is an integral over
+    the vertex's dual cell, which is empty there (vertex area 0), so the
+    sum above needs no special case. The pointwise
+    :func:`gaussian_curvature` (defect / area) is NaN there instead, as
+    every pointwise curvature of curvlib at an unreferenced vertex.
 
     Parameters
     ----------

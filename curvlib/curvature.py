@@ -27,15 +27,9 @@ def _from_hk(V, F, method, area="mixed"):
     else:   # area="voronoi", which the fused pass does not compute
         H = mean_curvature(V, F, method=method, area=area)
         K = gaussian_curvature(V, F, area=area)
-    k = principal_curvatures_from_hk(H, K)
+    k = principal_curvatures_from_hk(H, K)   # K and H are NaN at unreferenced vertices, so kmin and kmax too
     nan = np.full((len(V), 3), np.nan)
-    out = Curvature(K, H, k.kmin, k.kmax, nan, nan.copy())
-    unref = np.ones(len(V), bool)
-    unref[F.ravel()] = False
-    if unref.any():   # no estimate at an unreferenced vertex: NaN, as the tensor methods give
-        for x in out[:4]:
-            x[unref] = np.nan
-    return out
+    return Curvature(K, H, k.kmin, k.kmax, nan, nan.copy())
 
 
 def _dispatch():
@@ -52,7 +46,7 @@ def _dispatch():
         "taubin": (taubin_curvature, ()),
         "rusinkiewicz": (rusinkiewicz_curvature, ("normals", "area")),
         "quadric": (quadric_curvature, ("rings", "normals", "radius")),
-        "normal_cycle": (normal_cycle_curvature, ("rings",)),
+        "normal_cycle": (normal_cycle_curvature, ("rings", "radius")),
         "corrected": (corrected_curvature, ("rings", "normals", "hk")),
         "jet": (jet_curvature, ("rings", "degree", "normals", "radius")),
     }
@@ -80,7 +74,8 @@ def curvature(V, F=None, method="rusinkiewicz", **options):
                                                                      ("mixed")
     ``"quadric"``           height-function fit over k-rings         ``rings`` (2), ``normals``
                             (or a ball: ``radius``)                  (angle-weighted), ``radius``
-    ``"normal_cycle"``      Cohen-Steiner & Morvan 2003 tensor       ``rings`` (2)
+    ``"normal_cycle"``      Cohen-Steiner & Morvan 2003 tensor       ``rings`` (2), ``radius``
+                            over k-rings (or a ball: ``radius``)
     ``"corrected"``         corrected curvature measures (2020)      ``rings`` (1), ``normals``
                                                                      (Max), ``hk`` ("measures"
                                                                      or "tensor")
@@ -99,6 +94,16 @@ def curvature(V, F=None, method="rusinkiewicz", **options):
     so ``K = kmin kmax`` wherever ``H^2 >= K``; where the two estimates give
     ``H^2 < K`` (near umbilics, e.g. on a sphere) the root is clamped to 0,
     ``kmin = kmax = H`` and ``kmin kmax = H^2 < K``.
+
+    ``radius`` (a length in the mesh's unit) replaces ``rings`` for the
+    methods that fit or integrate over a neighbourhood ("quadric", "jet",
+    "normal_cycle"): a Euclidean ball, as trimesh's ball measures and
+    PyMeshLab's scale-dependent fits use; give one of the two. "taubin" and
+    "rusinkiewicz" take neither: they are one-ring formulas by construction
+    (Taubin weights each edge by the areas of its two faces, Rusinkiewicz
+    each face by the vertex's corner area), and a wider version of either
+    is a different estimator. "corrected" sums its measures over ring
+    stars (``rings``) only.
 
     ``area`` takes the same values wherever it is an option
     (:data:`AREA_KINDS`: "mixed", "barycentric", "circumcentric",

@@ -22,7 +22,11 @@ def gaussian_curvature(V, F=None, *, integrated=False, area="mixed"):
     negative at saddles; a sphere of radius R gives about 1/R^2.
 
     Boundary vertices get 0 (their turning angle is
-    :func:`boundary_geodesic_curvature`), as do unreferenced vertices.
+    :func:`boundary_geodesic_curvature`). Unreferenced vertices (no face
+    uses them) get NaN pointwise, as from every curvature method of
+    :func:`curvature`: there is no surface there to estimate K on; their
+    integrated value is 0, the integral over an empty cell (their vertex
+    area is 0), so sums such as Gauss--Bonnet need no special case.
 
     Parameters
     ----------
@@ -40,7 +44,8 @@ def gaussian_curvature(V, F=None, *, integrated=False, area="mixed"):
     Returns
     -------
     K : (n,) float ndarray
-        One entry per input vertex.
+        One entry per input vertex; pointwise, NaN exactly at the
+        unreferenced vertices.
 
     Raises
     ------
@@ -63,6 +68,10 @@ def gaussian_curvature(V, F=None, *, integrated=False, area="mixed"):
     >>> total = curvlib.gaussian_curvature(s.V, s.F, integrated=True).sum()
     >>> bool(abs(total - 4 * np.pi) < 1e-10)        # Gauss-Bonnet
     True
+    >>> V = np.vstack([s.V, [[5.0, 5, 5]]])          # one vertex no face uses
+    >>> K = curvlib.gaussian_curvature(V, s.F)
+    >>> bool(np.isnan(K[-1])), bool(np.isfinite(K[:-1]).all())
+    (True, True)
     """
     V, F = check_mesh(*_mesh_arg(V, F))
     if not integrated:
@@ -77,6 +86,6 @@ def _gaussian_curvature(V, F, integrated, area, c):
         return defect
     A = dual_areas(V, F, c, len(V), area)
     referenced = _referenced_with_area(F, A, area)
-    K = np.zeros(len(V))
+    K = np.full(len(V), np.nan)   # NaN stays only at unreferenced vertices
     K[referenced] = defect[referenced] / A[referenced]
     return K

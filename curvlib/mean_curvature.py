@@ -48,7 +48,10 @@ def mean_curvature(V, F=None, *, method="cotan", integrated=False, area="mixed")
     gradient (whose tangential part pulls the boundary inward) on the
     normal, so a flat patch gives 0 up to rounding at the boundary too;
     "dihedral" has no contribution from boundary edges. Neither is the H of
-    a surface continued past the boundary. Unreferenced vertices get 0.
+    a surface continued past the boundary. Unreferenced vertices (no face
+    uses them) get NaN pointwise, as from every curvature method of
+    :func:`curvature` (there is no surface there), and 0 integrated (the
+    integral over an empty cell: their vertex area is 0).
 
     Parameters
     ----------
@@ -71,7 +74,8 @@ def mean_curvature(V, F=None, *, method="cotan", integrated=False, area="mixed")
     Returns
     -------
     H : (n,) float ndarray
-        One value per input vertex.
+        One value per input vertex; pointwise, NaN exactly at the
+        unreferenced vertices.
 
     Raises
     ------
@@ -103,6 +107,9 @@ def mean_curvature(V, F=None, *, method="cotan", integrated=False, area="mixed")
     >>> total = curvlib.mean_curvature(s.V, s.F, method="dihedral", integrated=True).sum()
     >>> round(float(total / (4 * np.pi * 2.0)), 3)         # int H dA = 4 pi R
     0.998
+    >>> H = curvlib.mean_curvature(np.vstack([s.V, [[5.0, 5, 5]]]), s.F)   # a vertex no face uses
+    >>> bool(np.isnan(H[-1])), bool(np.allclose(H[:-1], 0.5))
+    (True, True)
     """
     if method not in MEAN_CURVATURE_METHODS:
         raise MeshError(f"unknown mean curvature method {method!r}; choose one of {', '.join(MEAN_CURVATURE_METHODS)}")
@@ -139,6 +146,6 @@ def _mean_curvature(V, F, method, integrated, area, c, counts):
         return Hint
     A = dual_areas(V, F, c, n, area)
     referenced = _referenced_with_area(F, A, area, "mean curvature")
-    H = np.zeros(n)
+    H = np.full(n, np.nan)   # NaN stays only at unreferenced vertices
     H[referenced] = Hint[referenced] / A[referenced]
     return H

@@ -25,7 +25,9 @@ def mean_curvature_normal(V, F):
     tangential part (pulling the boundary inward) besides the one-sided
     normal part; :func:`mean_curvature` keeps only the normal component.
     Degenerate faces contribute 0, duplicate faces count twice, unreferenced
-    vertices get 0 (as in :func:`cotan_laplacian`).
+    vertices get 0 (as in :func:`cotan_laplacian`): moving a vertex no face
+    uses does not change the area, so 0 is the exact gradient there, not a
+    missing estimate (the pointwise :func:`mean_curvature` is NaN there).
 
     Parameters
     ----------

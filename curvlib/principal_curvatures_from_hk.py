@@ -30,6 +30,10 @@ def principal_curvatures_from_hk(H, K):
     of H and K. Prefer a tensor estimator when the principal curvatures
     matter.
 
+    An entry that is NaN in both H and K (what :func:`mean_curvature`
+    and :func:`gaussian_curvature` give at unreferenced vertices) gives
+    NaN in both outputs.
+
     Both inputs must be pointwise (or both integrated over the same cells)
     and follow curvlib's convention (sphere positive); ``kmin <= kmax`` by
     value. Flipping the orientation negates H, which negates and swaps
@@ -50,21 +54,28 @@ def principal_curvatures_from_hk(H, K):
     Raises
     ------
     MeshError
-        If the shapes differ or the values are not finite.
+        If the shapes differ, or an entry is not finite (other than NaN in
+        both H and K).
 
     Examples
     --------
-    >>> import curvlib
+    >>> import numpy as np, curvlib
     >>> k = curvlib.principal_curvatures_from_hk([0.5, 1.0], [-0.75, 1.1])
     >>> k.kmin.tolist(), k.kmax.tolist()          # a saddle; a clamped near-umbilic
     ([-0.5, 1.0], [1.5, 1.0])
+    >>> curvlib.principal_curvatures_from_hk([0.5, np.nan], [0.25, np.nan]).kmin.tolist()
+    [0.5, nan]
     """
     H = np.asarray(H, dtype=np.float64)
     K = np.asarray(K, dtype=np.float64)
     if H.shape != K.shape:
         raise MeshError(f"H and K must have the same shape; got {H.shape} and {K.shape}")
     if not (np.isfinite(H).all() and np.isfinite(K).all()):
-        bad = np.flatnonzero(~(np.isfinite(H) & np.isfinite(K)).ravel())
-        raise MeshError(f"H and K must be finite; entries {bad[:5].tolist()} are not")
+        # NaN in both H and K (an unreferenced vertex: gaussian_curvature and mean_curvature give
+        # NaN there) passes through as NaN; any other non-finite entry is an error
+        bad = np.flatnonzero(~((np.isfinite(H) & np.isfinite(K)) | (np.isnan(H) & np.isnan(K))).ravel())
+        if len(bad):
+            raise MeshError(f"H and K must be finite; entries {bad[:5].tolist()} are not "
+                            "(NaN is accepted only where both are NaN, as at unreferenced vertices)")
     d = np.sqrt(np.maximum(H * H - K, 0.0))
     return PrincipalCurvatures(H - d, H + d)

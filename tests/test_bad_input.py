@@ -78,7 +78,7 @@ def test_per_vertex_outputs_keep_isolated_vertices():
         assert all(len(x) == n for x in c)
         if method not in ("quadric", "jet"):  # a 4-vertex tetrahedron is too small for their fits (documented NaN)
             assert np.isfinite(c.H[:4]).all()
-        assert (np.isnan(c.H[4:]) | (c.H[4:] == 0)).all()  # NaN (tensor methods) or 0 (cotan, dihedral), documented
+        assert np.isnan(c.H[4:]).all()  # documented: NaN at unreferenced vertices, every method
 
 
 def test_face_functions_check_f_alone():

@@ -216,8 +216,10 @@ def test_fused_cotan_path_equals_the_composable_functions(area, method):
         Vc, Fc = curvlib.check_mesh(V, F)
         A = curvlib.vertex_areas(Vc, Fc, kind=area)
         unref = np.bincount(Fc.ravel(), minlength=len(Vc)) == 0
-        # the composable functions give 0 at unreferenced vertices, curvature() NaN (every method)
+        # NaN at unreferenced vertices, from the composable functions and curvature() alike
         assert np.isnan(got.H[unref]).all() and np.isnan(got.K[unref]).all(), name
+        assert np.isnan(H[unref]).all() and np.isnan(K[unref]).all(), name
+        assert np.isfinite(H[~unref]).all() and np.isfinite(K[~unref]).all(), name
         K, H, A = np.where(unref, 0.0, K), np.where(unref, 0.0, H), np.where(unref, 0.0, A)
         got = got._replace(K=np.where(unref, 0.0, got.K), H=np.where(unref, 0.0, got.H))
         np.testing.assert_allclose(got.H, H, rtol=0, atol=1e-12 * max(np.abs(H).max(), 1e-300), err_msg=name)

@@ -34,12 +34,14 @@ def test_tetrahedron_by_hand(tetrahedron):
     np.testing.assert_allclose(curvlib.gaussian_curvature(V, F), K, rtol=1e-15)
 
 
-def test_boundary_and_unreferenced_vertices_get_zero(cube_corner):
+def test_boundary_vertices_get_zero_and_unreferenced_nan(cube_corner):
     V, F = cube_corner
     V = np.vstack([V, [[3.0, 3, 3]]])
     K = curvlib.gaussian_curvature(V, F)
     assert K[0] > 0
-    np.testing.assert_array_equal(K[1:], 0.0)
+    np.testing.assert_array_equal(K[1:-1], 0.0)
+    assert np.isnan(K[-1])                                             # no surface there: NaN, as curvature()
+    assert curvlib.gaussian_curvature(V, F, integrated=True)[-1] == 0  # the integral over an empty cell
 
 
 # --- convergence to the exact curvature --------------------------------------------------

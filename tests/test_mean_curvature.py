@@ -83,12 +83,13 @@ def test_pointwise_is_integrated_over_vertex_area(rng, area):
     np.testing.assert_allclose(curvlib.mean_curvature(V, F, area=area), Hi / curvlib.vertex_areas(V, F, area), rtol=1e-15)
 
 
-def test_unreferenced_vertices_get_zero_and_keep_their_slot():
+def test_unreferenced_vertices_get_nan_and_keep_their_slot():
     s = curvlib.shapes.icosphere(1)
     V = np.vstack([s.V, [[7.0, 7, 7]]])
     for method in METHODS:
         H = curvlib.mean_curvature(V, s.F, method=method)
-        assert H.shape == (len(V),) and H[-1] == 0
+        assert H.shape == (len(V),) and np.isnan(H[-1])
+        assert curvlib.mean_curvature(V, s.F, method=method, integrated=True)[-1] == 0   # empty cell
         np.testing.assert_array_equal(H[:-1], curvlib.mean_curvature(s.V, s.F, method=method))
 
 
