@@ -2,7 +2,7 @@
 
 Reads triangle meshes (OBJ, PLY, OFF, STL and whatever :func:`curvlib.read_mesh`
 reads), computes the curvature with :func:`curvlib.curvature` (every
-estimator option: ``--rings``, ``--degree``, ``--area``, ``--normals``),
+estimator option: ``--rings`` or ``--radius``, ``--degree``, ``--area``, ``--normals``),
 prints a summary per mesh (counts, Euler characteristic, ranges of K, H,
 kmin, kmax, the Gauss-Bonnet check, explained when non-manifold edges shift
 it) and optionally writes the per-vertex values and principal directions and
@@ -35,6 +35,8 @@ def _parser():
     p.add_argument("mesh", nargs="+", help="input mesh(es) (.obj, .ply, .off, .stl, ...)")
     p.add_argument("--method", default="rusinkiewicz", choices=METHODS, help="estimator (default: rusinkiewicz)")
     p.add_argument("--rings", type=int, help="neighbourhood size in rings (quadric, normal_cycle, corrected, jet)")
+    p.add_argument("--radius", type=float, help="instead of --rings: a ball of this radius, in the mesh's length unit "
+                   "(quadric, normal_cycle, jet)")
     p.add_argument("--degree", type=int, help="jet degree, 2 to 4 (jet)")
     p.add_argument("--area", choices=AREA_KINDS, help="dual cells (cotan, dihedral) or corner areas (rusinkiewicz)")
     p.add_argument("--normals", choices=VERTEX_NORMAL_WEIGHTINGS,
@@ -54,7 +56,7 @@ def _range(x):
 
 def _options(args, V, F):
     """The estimator options given on the command line (curvature() rejects those a method does not take)."""
-    o = {k: getattr(args, k) for k in ("rings", "degree", "area") if getattr(args, k) is not None}
+    o = {k: getattr(args, k) for k in ("rings", "radius", "degree", "area") if getattr(args, k) is not None}
     if args.normals is not None:
         from .vertex_normals import vertex_normals
 

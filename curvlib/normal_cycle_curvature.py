@@ -2,7 +2,10 @@
 
 import numpy as np
 
+import scipy.sparse as sp
+
 from ._ncycle_core import face_normals_and_area_normals, face_tensors, halfedge_twins, star_sums
+from ._neighbourhoods import ball_pattern, check_rings_or_radius
 from ._rusink_core import _dot
 from ._tensor_frames import _tangent_frames_cm, check_rings, principal_from_tensor, result
 from .check_mesh import check_mesh, _mesh_arg
@@ -10,7 +13,7 @@ from .check_mesh import check_mesh, _mesh_arg
 __all__ = ["normal_cycle_curvature"]
 
 
-def normal_cycle_curvature(V, F=None, *, rings=2):
+def normal_cycle_curvature(V, F=None, *, rings=None, radius=None):
     """Principal curvatures and directions from the normal-cycle tensor (Cohen-Steiner & Morvan 2003).
 
     Every edge e carries the tensor ``beta_e l_e ê ê^T``: its signed dihedral
@@ -31,6 +34,15 @@ def normal_cycle_curvature(V, F=None, *, rings=2):
     it; default 2). Each edge is shared equally by its faces, so edges
     inside B count fully and edges on its rim by half, and ``|B|`` is the
     area of those faces: B is a polygonal stand-in for the paper's ball.
+    With ``radius=r`` instead, B is the union of the faces that touch a
+    vertex within Euclidean distance r of the vertex (and always the faces
+    incident to it): the paper's ball B(v, r) up to the faces its rim
+    cuts, which are counted whole. As with the rings, the estimate is the
+    average of the curvature over B, so a larger r smooths more (noise,
+    and real features); a fixed r stands still as the mesh is refined,
+    where rings shrink with the edges. The ball is Euclidean: where two
+    sheets of the surface come closer than r it takes faces of both, use
+    `rings` there.
 
     Pointwise, curvlib's convention: a sphere gives ``kmin = kmax = 1/R``, a
     cylinder ``0`` along its axis and ``1/R`` around it; flipping the faces
@@ -50,6 +62,9 @@ def normal_cycle_curvature(V, F=None, *, rings=2):
         Omit it to pass a mesh object (trimesh, PyVista) as `V`.
     rings : int, optional
         Size of the neighbourhood (default 2).
+    radius : float, optional
+        Instead of `rings`: a metric neighbourhood, in the mesh's length
+        unit (see above; as :func:`quadric_curvature`'s `radius`).
 
     Returns
     -------
@@ -60,7 +75,8 @@ def normal_cycle_curvature(V, F=None, *, rings=2):
     Raises
     ------
     MeshError
-        If `rings` is not a positive integer.
+        If `rings` is not a positive integer, `radius` is not a positive
+        finite number, or both are given.
 
     References
     ----------
@@ -74,8 +90,13 @@ def normal_cycle_curvature(V, F=None, *, rings=2):
     >>> c = curvlib.normal_cycle_curvature(s.V, s.F)
     >>> bool(np.allclose(c.kmin, 0.5, rtol=0.05) and np.allclose(c.kmax, 0.5, rtol=0.05))
     True
+    >>> c = curvlib.normal_cycle_curvature(s.V, s.F, radius=0.3)   # a ball of radius 0.3 instead of rings
+    >>> bool(np.allclose(c.H, 0.5, rtol=0.05))
+    True
     """
-    rings = check_rings(rings)
+    rings, radius = check_rings_or_radius(rings, radius)
+    if radius is None:
+        rings = check_rings(rings)
     V, F = check_mesh(*_mesh_arg(V, F))
     n = len(V)
     # blocked per-face kernels on half-edges, see _ncycle_core
@@ -83,7 +104,10 @@ def normal_cycle_curvature(V, F=None, *, rings=2):
     twin, lo, hi = halfedge_twins(FT, n)
     nfT, cn0, NT = face_normals_and_area_normals(VT, FT, n)
     Tf = face_tensors(VT, FT, nfT, cn0, twin)     # (m, 7): each face's tensor share (6) and area
-    S = star_sums(F, lo, hi, n, rings, Tf)        # (7, n): their sums over the neighbourhoods
+    if radius is None:
+        S = star_sums(F, lo, hi, n, rings, Tf)    # (7, n): their sums over the neighbourhoods
+    else:
+        S = _ball_sums(V, F, radius, Tf)
     Av = S[6]
     valid = (Av > 0) & (np.sqrt(_dot(NT, NT)) > 0.5)
     Tv = S[:6] / np.where(valid, Av, 1.0)
@@ -97,3 +121,21 @@ def normal_cycle_curvature(V, F=None, *, rings=2):
     c = _dot(T2, MT2)
     kmin, kmax, dmin, dmax = principal_from_tensor(c, -b, a, T1.T, T2.T)   # tr(T) I - T
     return result(kmin, kmax, dmin, dmax, valid)
+
+
+def _ball_sums(V, F, radius, X):
+    """(k, n): the sums of the (m, k) face values X over the faces touching each vertex's ball.
+
+    The ball of vertex i: the referenced vertices within `radius` of it, and i
+    itself (:func:`curvlib._neighbourhoods.ball_pattern`); face f counts once for
+    i if any of its vertices is in that ball. Unreferenced vertices get 0.
+    """
+    n, m = len(V), len(F)
+    referenced = np.bincount(F.ravel(), minlength=n) > 0
+    B = ball_pattern(V, radius, referenced)
+    it = B.indices.dtype
+    FV = sp.csr_matrix((np.ones(3 * m, dtype=np.int32), F.ravel().astype(it), np.arange(0, 3 * m + 1, 3, dtype=it)),
+                       shape=(m, n))
+    ST = FV @ B                                   # (m, n): face f, the vertices whose ball it touches
+    ST = sp.csr_matrix((np.ones(ST.nnz), ST.indices, ST.indptr), shape=ST.shape)
+    return np.ascontiguousarray((ST.T @ X).T)

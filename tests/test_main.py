@@ -153,3 +153,21 @@ def test_non_manifold_gauss_bonnet_explained(tmp_path, capsys):
     curvlib.write_mesh(s2, s.V, s.F)
     assert cli.main([str(s2)]) == 0
     assert "non-manifold" not in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("method", ["quadric", "jet", "normal_cycle"])
+def test_radius_is_passed(sphere_file, capsys, method):
+    V, F = curvlib.read_mesh(sphere_file)
+    want = curvlib.curvature(V, F, method, radius=1.3)   # edges ~0.6: past the 1-ring
+    assert not np.array_equal(want.kmin, curvlib.curvature(V, F, method).kmin)   # not the rings result
+    assert cli.main([str(sphere_file), "--method", method, "--radius", "1.3"]) == 0
+    assert f"kmin      [{want.kmin.min():.6g}, {want.kmin.max():.6g}]" in capsys.readouterr().out
+
+
+def test_radius_errors_exit_2(sphere_file, capsys):
+    for args, message in ((["--method", "quadric", "--radius", "0.9", "--rings", "2"], "give rings or radius, not both"),
+                          (["--method", "jet", "--radius", "-1"], "radius must be a positive finite number"),
+                          (["--method", "rusinkiewicz", "--radius", "0.9"], "does not take option(s) radius")):
+        assert cli.main([str(sphere_file), *args]) == 2
+        err = capsys.readouterr().err
+        assert err.startswith("python -m curvlib: error: ") and message in err, (args, err)

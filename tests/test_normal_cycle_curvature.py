@@ -46,8 +46,9 @@ def test_rings():
 
 # --- the half-edge, blocked implementation (curvlib._ncycle_core) against the edge formulas ---
 
-def _reference_normal_cycle(V, F, rings):
-    """The tensor summed over unique edges with dihedral_angles and the sparse face star."""
+def _reference_normal_cycle(V, F, rings, star=None):
+    """The tensor summed over unique edges with dihedral_angles and the sparse face star (or the
+    given (n, m) `star`)."""
     from curvlib._tensor_frames import face_star, principal_from_tensor, result, tangent_frames
 
     n = len(V)
@@ -57,7 +58,7 @@ def _reference_normal_cycle(V, F, rings):
     s = curvlib.dihedral_angles(V, F) / np.where(l > 0, l, 1.0) / np.maximum(topo.count, 1)
     Te = s[:, None, None] * d[:, :, None] * d[:, None, :]
     Tf = Te[topo.face_edge].sum(axis=1)
-    star = face_star(F, n, rings)
+    star = face_star(F, n, rings) if star is None else star
     Av = star @ curvlib.face_areas(V, F)
     M = (star @ Tf.reshape(-1, 9)).reshape(n, 3, 3)
     N = curvlib.vertex_normals(V, F, weighting="area")
@@ -122,3 +123,69 @@ def test_rings_at_a_vertex_of_valence_255():
         got = star_sums(Fc, E[:, 0], E[:, 1], len(V), rings, np.ones((len(F), 1)))[0]
         want = np.asarray(face_star(Fc, len(V), rings).sum(axis=1)).ravel()
         assert got[0] == len(F) and np.array_equal(got, want)
+
+
+# --- a metric radius instead of rings (radius=) ---------------------------------------------------
+
+def _mean_edge(V, F):
+    return float(np.linalg.norm(V[F] - V[np.roll(F, 1, axis=1)], axis=2).mean())
+
+
+def test_radius_ball_is_the_brute_force_ball():
+    """B for radius r: the faces with a vertex within r of the vertex, and its own faces (brute force,
+    dense distances), on meshes with boundaries, noise, misoriented and degenerate faces, a fin and an
+    unreferenced vertex (which is nobody's neighbour and gets NaN)."""
+    for _name, V, F in awkward_meshes():
+        V, F = curvlib.check_mesh(V, F)
+        n = len(V)
+        r = 2.5 * _mean_edge(V, F)
+        referenced = np.bincount(F.ravel(), minlength=n) > 0
+        near = (np.linalg.norm(V[:, None] - V[None], axis=2) <= r) & referenced[None] & referenced[:, None]
+        near |= np.eye(n, dtype=bool)
+        star = near[:, F].any(axis=2).astype(float)          # (n, m): a vertex of face f is near i
+        c = curvlib.normal_cycle_curvature(V, F, radius=r)
+        assert_same_curvature(c, _reference_normal_cycle(V, F, None, star=star))
+        assert all(np.isnan(x[~referenced]).all() for x in c)
+
+
+def test_radius_converges_on_a_torus():
+    # a ball of 2 mean edge lengths on tori of 48, 96, 192 major steps: measured RMS errors of H, kmin,
+    # kmax fall 3.6-4.0x per doubling (order 2 in h, as with rings); demand 3.2x
+    err = []
+    for n in (48, 96, 192):
+        s = curvlib.shapes.torus(1.0, 0.4, n)
+        c = curvlib.normal_cycle_curvature(s.V, s.F, radius=2 * _mean_edge(s.V, s.F))
+        assert np.isfinite(c.H).all()
+        np.testing.assert_allclose(c.H, (c.kmin + c.kmax) / 2, rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(c.K, c.kmin * c.kmax, rtol=1e-12, atol=1e-12)
+        err.append([np.sqrt(np.mean((x - y) ** 2)) for x, y in ((c.H, s.H), (c.kmin, s.kmin), (c.kmax, s.kmax))])
+    err = np.array(err)
+    assert (err[:-1] / err[1:] > 3.2).all(), err
+
+
+def test_radius_smooths_noise_better_than_two_rings():
+    # an icosphere (level 4, R = 1) with normal noise of 0.1 mean edge lengths: the 2-ring's RMS H error
+    # is 0.21-0.22, a ball of 4 mean edges' 0.073-0.076 (three seeds); demand half the 2-ring's
+    rng = np.random.default_rng(5)
+    s = curvlib.shapes.icosphere(4, radius=1.0)
+    h = _mean_edge(s.V, s.F)
+    V = s.V + (0.1 * h * rng.standard_normal(len(s.V)))[:, None] * s.N
+    ring = np.sqrt(np.mean((curvlib.normal_cycle_curvature(V, s.F).H - 1) ** 2))
+    ball = np.sqrt(np.mean((curvlib.normal_cycle_curvature(V, s.F, radius=4 * h).H - 1) ** 2))
+    assert ball < 0.5 * ring, (ball, ring)
+
+
+def test_radius_below_every_edge_is_the_one_ring_and_options_are_checked():
+    s = curvlib.shapes.torus(1.0, 0.4, 32)
+    a = curvlib.normal_cycle_curvature(s.V, s.F, radius=0.01 * _mean_edge(s.V, s.F))
+    assert_same_curvature(a, curvlib.normal_cycle_curvature(s.V, s.F, rings=1))
+    b = curvlib.curvature(s.V, s.F, "normal_cycle", radius=0.2)
+    for x, y in zip(b, curvlib.normal_cycle_curvature(s.V, s.F, radius=0.2)):
+        assert np.array_equal(x, y, equal_nan=True)
+    with pytest.raises(curvlib.MeshError, match="give rings or radius, not both"):
+        curvlib.normal_cycle_curvature(s.V, s.F, rings=2, radius=0.2)
+    for bad in (0, -1.0, np.nan, True):
+        with pytest.raises(curvlib.MeshError, match="radius must be a positive finite number"):
+            curvlib.normal_cycle_curvature(s.V, s.F, radius=bad)
+    for x, y in zip(curvlib.normal_cycle_curvature(s.V, s.F), curvlib.normal_cycle_curvature(s.V, s.F, rings=2)):
+        assert np.array_equal(x, y, equal_nan=True)      # the default is still exactly 2 rings
