@@ -75,8 +75,12 @@ lab: notebooks
 GRADE_OUT ?= _build/grades
 GRADE_TIMEOUT ?= 300
 GRADE_JOBS ?= 1
+ifneq ($(filter grade,$(MAKECMDGOALS)),)
+ifeq ($(strip $(SUBMISSIONS)),)
+$(error usage: make grade SUBMISSIONS=<folder> [GRADE_TIMEOUT=seconds] [GRADE_JOBS=n] [GRADE_OUT=folder])
+endif
+endif
 grade: setup
-	@test -n "$(SUBMISSIONS)" || { echo "usage: make grade SUBMISSIONS=<folder> [GRADE_TIMEOUT=seconds] [GRADE_JOBS=n] [GRADE_OUT=folder]"; exit 2; }
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python scripts/grade.py "$(SUBMISSIONS)" --out "$(GRADE_OUT)" \
 	  --timeout $(GRADE_TIMEOUT) --jobs $(GRADE_JOBS)
 

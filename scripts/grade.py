@@ -384,7 +384,7 @@ def write_feedback(row, exercises, folder):
 CSS = """body{font:15px/1.45 system-ui,sans-serif;margin:2em auto;max-width:72em;padding:0 1em;color:#1a1a1a;background:#fff}
 table{border-collapse:collapse;margin:1em 0}th,td{border:1px solid #ccc;padding:.3em .55em;text-align:left;vertical-align:top}
 th{background:#f2f2f2}td.pass{background:#dff3e0}td.fail{background:#fbe3e1}td.num{text-align:right}
-.wrap{overflow-x:auto}details{max-width:40em}summary{cursor:pointer}small{color:#555}"""
+.wrap{overflow-x:auto}details{max-width:40em}summary{cursor:pointer}small{color:#555}ul{margin:0;padding-left:1.2em}"""
 
 
 def write_html(rows, exercises, path, settings):
