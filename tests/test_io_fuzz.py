@@ -53,6 +53,14 @@ def _valid_files():
     for name, (ext, data) in files.items():   # warm up: VTK and trimesh are imported on the first read
         (d / f"warm_{name}.{ext}").write_bytes(data)
         curvlib.read_mesh(d / f"warm_{name}.{ext}")
+        # and trimesh's glTF loader imports every text codec (about 1 s) the first time its JSON is not UTF-8
+        (d / f"warm_{name}.{ext}").write_bytes(data[:30] + b"\xe9\xff" + data[30:])
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", curvlib.MeshWarning)
+                curvlib.read_mesh(d / f"warm_{name}.{ext}")
+        except curvlib.MeshError:
+            pass
     return files
 
 
