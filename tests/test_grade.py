@@ -76,16 +76,19 @@ def graded(tmp_path_factory, student):
     subs = tmp / "submissions"
     solutions = _solutions()
 
-    def submit(path, edits):
+    def submit(path, edits, drop_check=None):
         nb = _copy(student)
         for name, code in edits.items():
             _stubs(nb)[name].source = code
+        if drop_check:  # the student deleted this exercise's check cell
+            nb.cells = [c for c in nb.cells if not ("curvlib-check" in c.metadata.get("tags", [])
+                                                    and c.metadata["curvlib"]["exercise"] == drop_check)]
         path.parent.mkdir(parents=True, exist_ok=True)
         nbformat.write(nb, str(path))
         return path
 
     assert set(_stubs(student)) == set(grade.exercise_checkers()) and set(solutions) >= set(_stubs(student))
-    submit(subs / "correct" / "exercises.ipynb", solutions)                      # a folder per student
+    submit(subs / "correct" / "exercises.ipynb", solutions, drop_check="implicit_flow_step")  # a folder per student
     right_H = solutions["mean_curvature"]
     submit(subs / "wrong.ipynb", {                                              # a loose notebook
         "angle_defect": solutions["angle_defect"] + "\n\n_right_defect = angle_defect\n\ndef angle_defect(V, F):\n"
@@ -131,6 +134,7 @@ def test_the_gradebook_has_a_row_per_submission_and_two_columns_per_exercise(gra
 
 @pytest.mark.slow  # a kernel per notebook, and the hanging one runs for TIMEOUT s
 def test_a_correct_submission_passes_every_exercise(graded):
+    """Also implicit_flow_step, whose check cell the student deleted: the grader checks it at the end."""
     row = graded[0]["correct"]
     assert row["status"] == "ok", row["notes"]
     assert row["passed"] == 5
