@@ -3,7 +3,7 @@
 import numpy as np
 
 from .boundary_vertices import boundary_vertices
-from .check_mesh import MeshError, check_mesh
+from .check_mesh import MeshError, check_mesh, _mesh_arg
 from ._corners import corners
 from .internal_angles import _internal_angles, internal_angles_intrinsic
 
@@ -18,7 +18,7 @@ def _defect(theta, F, n, boundary=None):
     return defect
 
 
-def angle_defect(V, F):
+def angle_defect(V, F=None):
     """Angle defect ``2 pi - sum(theta)`` at every vertex (integrated Gaussian curvature).
 
     This is the structure-preserving discrete Gaussian curvature of §5.7.2,
@@ -47,6 +47,7 @@ def angle_defect(V, F):
         Vertex positions.
     F : (m, 3) int array
         Triangles.
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
 
     Returns
     -------
@@ -74,7 +75,7 @@ def angle_defect(V, F):
     >>> float(curvlib.angle_defect(V, F).sum() / (4 * np.pi))   # Gauss-Bonnet, chi = 2
     1.0
     """
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     return _defect(_internal_angles(corners(V, F)).T, F, len(V))
 
 

@@ -4,13 +4,13 @@ import numpy as np
 
 from .boundary_vertices import boundary_edge_count
 from ._corners import corners
-from .check_mesh import check_mesh
+from .check_mesh import check_mesh, _mesh_arg
 from .internal_angles import _internal_angles
 
 __all__ = ["boundary_geodesic_curvature"]
 
 
-def boundary_geodesic_curvature(V, F):
+def boundary_geodesic_curvature(V, F=None):
     """Turning angle ``pi - sum(theta)`` of the boundary at each boundary vertex.
 
     The discrete geodesic curvature of the boundary curve, integrated over the
@@ -32,6 +32,7 @@ def boundary_geodesic_curvature(V, F):
         Vertex positions.
     F : (m, 3) int array
         Triangles.
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
 
     Returns
     -------
@@ -53,7 +54,7 @@ def boundary_geodesic_curvature(V, F):
     >>> (curvlib.boundary_geodesic_curvature(V, F) / (np.pi / 2)).round(12)
     array([1., 1., 1., 1.])
     """
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     n = len(V)
     theta = np.bincount(F.ravel(), weights=_internal_angles(corners(V, F)).T.ravel(), minlength=n)
     b = boundary_edge_count(F, n)

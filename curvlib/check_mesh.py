@@ -65,7 +65,9 @@ def check_mesh(V, F):
         or infinite coordinates or coordinates beyond ``1e50`` in absolute
         value, or spans less than ``1e-50`` without collapsing to a point
         (float64 products of lengths would overflow or underflow), if `F` holds an index that is negative or
-        not smaller than ``len(V)``, or if a face repeats a vertex.
+        not smaller than ``len(V)``, or if a face repeats a vertex (arrays
+        are never altered silently: :func:`clean_mesh` drops such faces, and
+        :func:`read_mesh` drops them from files with a MeshWarning).
 
     Notes
     -----
@@ -92,6 +94,10 @@ def _mesh_arg(V, F):
         from .as_mesh import as_mesh
 
         return as_mesh(V)
+    if not isinstance(V, (np.ndarray, list, tuple)) and (hasattr(V, "faces") or hasattr(V, "vertices")):
+        raise MeshError(f"V is a {type(V).__module__}.{type(V).__name__} mesh object and F is {F!r}: with a mesh "
+                        "object omit F and give the other options by keyword (e.g. kind='barycentric', weighting='max'), "
+                        "not as a second positional argument")
     return V, F
 
 
@@ -198,5 +204,6 @@ def _check_faces(F, n):
     if rep.any():
         f = int(np.flatnonzero(rep)[0])
         k = int(rep.sum())
-        raise MeshError(f"{_count(k, 'face')} {'repeats' if k == 1 else 'repeat'} a vertex, e.g. face {f}: {arr[f].tolist()} (faces {_some(np.flatnonzero(rep))})")
+        raise MeshError(f"{_count(k, 'face')} {'repeats' if k == 1 else 'repeat'} a vertex, e.g. face {f}: {arr[f].tolist()} (faces {_some(np.flatnonzero(rep))}); "
+                        "drop such faces with curvlib.clean_mesh(V, F), as read_mesh does with a MeshWarning")
     return arr

@@ -5,14 +5,14 @@ import scipy.sparse as sp
 
 from ._corners import corner_sum, corners
 from ._degenerate import degenerate_faces
-from .check_mesh import MeshError, _some, check_mesh
+from .check_mesh import MeshError, _some, check_mesh, _mesh_arg
 from .edges import edges
 from .internal_angles import _heron_area
 
 __all__ = ["cotan_laplacian", "cotan_laplacian_intrinsic"]
 
 
-def cotan_laplacian(V, F):
+def cotan_laplacian(V, F=None):
     """Cotangent Laplacian ``L`` (sparse, symmetric, negative semi-definite).
 
     For every edge ij, ``L[i, j] = (cot a_ij + cot b_ij) / 2`` with a_ij, b_ij
@@ -43,6 +43,7 @@ def cotan_laplacian(V, F):
         Vertex positions.
     F : (m, 3) int array
         Triangles (the orientation does not matter).
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
 
     Returns
     -------
@@ -75,7 +76,7 @@ def cotan_laplacian(V, F):
     >>> bool(abs(L @ np.ones(len(s.V))).max() < 1e-12), bool(abs(L - L.T).max() == 0)
     (True, True)
     """
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     return _cotan_laplacian(corners(V, F), F, len(V))
 
 

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from .check_mesh import check_mesh
+from .check_mesh import check_mesh, _mesh_arg
 from .edges import edges
 from ._corners import corners
 from .face_normals import _face_normals
@@ -11,7 +11,7 @@ from .orientation_consistent import _edge_face_pairs
 __all__ = ["dihedral_angles"]
 
 
-def dihedral_angles(V, F):
+def dihedral_angles(V, F=None):
     """Signed angle between the normals of the two faces at every edge.
 
     ``theta_e`` is the angle by which the normal turns across edge e
@@ -35,6 +35,7 @@ def dihedral_angles(V, F):
         Vertex positions.
     F : (m, 3) int array
         Triangles.
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
 
     Returns
     -------
@@ -54,7 +55,7 @@ def dihedral_angles(V, F):
     >>> E[theta != 0].tolist(), float(theta.max() / (np.pi / 2))
     ([[0, 1]], 1.0)
     """
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     return _dihedral_angles(V, F, edges(F), _face_normals(corners(V, F)))
 
 

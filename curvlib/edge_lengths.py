@@ -2,12 +2,12 @@
 
 import numpy as np
 
-from .check_mesh import check_mesh
+from .check_mesh import check_mesh, _mesh_arg
 
 __all__ = ["edge_lengths"]
 
 
-def edge_lengths(V, F, *, squared=False):
+def edge_lengths(V, F=None, *, squared=False):
     """Length of the edge opposite each corner of each triangle.
 
     Parameters
@@ -16,6 +16,7 @@ def edge_lengths(V, F, *, squared=False):
         Vertex positions.
     F : (m, 3) int array
         Triangles.
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
     squared : bool, optional
         Return squared lengths (the input of curvlib's intrinsic functions,
         such as :func:`curvlib.angle_defect_intrinsic`).
@@ -33,7 +34,7 @@ def edge_lengths(V, F, *, squared=False):
     >>> curvlib.edge_lengths(V, [[0, 1, 2]])
     array([[5., 4., 3.]])
     """
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     return _edge_lengths(V, F, squared)
 
 

@@ -2,13 +2,13 @@
 
 import numpy as np
 
-from .check_mesh import check_mesh
+from .check_mesh import check_mesh, _mesh_arg
 from .edges import edges
 
 __all__ = ["euler_characteristic"]
 
 
-def euler_characteristic(V, F):
+def euler_characteristic(V, F=None):
     """Euler characteristic ``chi = V - E + F`` of the surface the faces define.
 
     ``V`` counts the vertices referenced by at least one face (unreferenced
@@ -22,6 +22,7 @@ def euler_characteristic(V, F):
         Vertex positions (only their number matters).
     F : (m, 3) int array
         Triangles.
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
 
     Returns
     -------
@@ -37,6 +38,6 @@ def euler_characteristic(V, F):
     >>> curvlib.euler_characteristic(t.V, t.F)
     0
     """
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     nv = int(np.count_nonzero(np.bincount(F.ravel(), minlength=len(V))))
     return nv - len(edges(F).E) + len(F)

@@ -2,12 +2,12 @@
 
 import numpy as np
 
-from .check_mesh import check_mesh
+from .check_mesh import check_mesh, _mesh_arg
 
 __all__ = ["face_areas"]
 
 
-def face_areas(V, F):
+def face_areas(V, F=None):
     """Area of every triangle, ``|(v1 - v0) x (v2 - v0)| / 2``.
 
     Parameters
@@ -16,6 +16,7 @@ def face_areas(V, F):
         Vertex positions.
     F : (m, 3) int array
         Triangles.
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
 
     Returns
     -------
@@ -29,7 +30,7 @@ def face_areas(V, F):
     >>> curvlib.face_areas(V, [[0, 1, 2]])
     array([3.])
     """
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     return _face_areas(V, F)
 
 

@@ -4,12 +4,12 @@ import numpy as np
 
 from ._corners import corners
 from ._degenerate import degenerate_faces
-from .check_mesh import check_mesh
+from .check_mesh import check_mesh, _mesh_arg
 
 __all__ = ["face_normals"]
 
 
-def face_normals(V, F):
+def face_normals(V, F=None):
     """Unit normal of every triangle, ``normalize((v1 - v0) x (v2 - v0))``.
 
     The right-hand normal: counter-clockwise seen from outside points outward
@@ -26,6 +26,7 @@ def face_normals(V, F):
         Vertex positions.
     F : (m, 3) int array
         Triangles.
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
 
     Returns
     -------
@@ -45,7 +46,7 @@ def face_normals(V, F):
            [ 0.,  0., -1.],
            [ 0.,  0.,  0.]])
     """
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     return _face_normals(corners(V, F))
 
 

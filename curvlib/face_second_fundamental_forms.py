@@ -6,7 +6,7 @@ import numpy as np
 
 from ._rusink_core import _blocks, face_forms_block
 from ._tensor_frames import check_normals
-from .check_mesh import check_mesh
+from .check_mesh import check_mesh, _mesh_arg
 from ._corners import corners
 from .vertex_normals import _vertex_normals
 
@@ -44,7 +44,7 @@ def _solve_face_forms(V, F, N, typeset=False):
     return ef, ff, gf, T, B, nf, ok
 
 
-def face_second_fundamental_forms(V, F, *, normals=None, _typeset=False):
+def face_second_fundamental_forms(V, F=None, *, normals=None, _typeset=False):
     """Second fundamental form of every triangle, from its vertex normals (Rusinkiewicz 2004).
 
     In the orthonormal face frame ``T = e0/|e0|``, ``B = nf x T`` (nf the
@@ -66,6 +66,7 @@ def face_second_fundamental_forms(V, F, *, normals=None, _typeset=False):
         Vertex positions.
     F : (m, 3) int array
         Triangles.
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
     normals : (n, 3) float array, optional
         Vertex normals; default Max's weights (``vertex_normals(V, F, "max")``,
         exact on a sphere, as trimesh2).
@@ -91,7 +92,7 @@ def face_second_fundamental_forms(V, F, *, normals=None, _typeset=False):
     >>> bool(np.allclose(II, 0.5 * np.eye(2), atol=0.01))
     True
     """
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     N = _vertex_normals(corners(V, F), F, len(V), "max") if normals is None else check_normals(normals, len(V))
     e, f, g, T, B, _, ok = _solve_face_forms(V, F, N, typeset=_typeset)
     II = np.stack([np.stack([e, f], axis=1), np.stack([f, g], axis=1)], axis=1)

@@ -3,12 +3,12 @@
 import numpy as np
 
 from ._corners import corners
-from .check_mesh import MeshError, check_mesh
+from .check_mesh import MeshError, check_mesh, _mesh_arg
 
 __all__ = ["internal_angles", "internal_angles_intrinsic"]
 
 
-def internal_angles(V, F):
+def internal_angles(V, F=None):
     """Interior angle at every corner of every triangle, in radians.
 
     Computed as ``atan2(|a x b|, a . b)`` from the two edge vectors at the
@@ -22,6 +22,7 @@ def internal_angles(V, F):
         Vertex positions.
     F : (m, 3) int array
         Triangles.
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
 
     Returns
     -------
@@ -39,7 +40,7 @@ def internal_angles(V, F):
     >>> np.degrees(curvlib.internal_angles(V, [[0, 1, 2]])).round(6)
     array([[90., 45., 45.]])
     """
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     return _internal_angles(corners(V, F)).T.copy()
 
 

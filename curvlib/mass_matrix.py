@@ -4,7 +4,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from ._corners import corners
-from .check_mesh import MeshError, check_mesh
+from .check_mesh import MeshError, check_mesh, _mesh_arg
 from .face_areas import _face_areas
 from .vertex_areas import VERTEX_AREA_KINDS, _vertex_areas
 
@@ -14,7 +14,7 @@ __all__ = ["mass_matrix", "MASS_MATRIX_KINDS"]
 MASS_MATRIX_KINDS = VERTEX_AREA_KINDS + ("full",)
 
 
-def mass_matrix(V, F, kind="mixed"):
+def mass_matrix(V, F=None, kind="mixed"):
     """Mass matrix M of a triangle mesh (units: length squared).
 
     Lumped kinds (``"mixed"``, the default, ``"barycentric"``,
@@ -35,6 +35,7 @@ def mass_matrix(V, F, kind="mixed"):
         Vertex positions.
     F : (m, 3) int array
         Triangles.
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
     kind : {"mixed", "barycentric", "circumcentric", "full"}, optional
         See above and :func:`corner_areas`.
 
@@ -55,7 +56,7 @@ def mass_matrix(V, F, kind="mixed"):
     """
     if kind not in MASS_MATRIX_KINDS:
         raise MeshError(f"unknown mass matrix kind {kind!r}; choose one of {', '.join(MASS_MATRIX_KINDS)}")
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     return _mass_matrix(V, F, kind)
 
 

@@ -1,13 +1,13 @@
 """The integrated mean curvature normal: the gradient of total area (Proposition 5.7)."""
 
-from .check_mesh import check_mesh
+from .check_mesh import check_mesh, _mesh_arg
 from ._corners import corners
 from .cotan_laplacian import _area_gradient, _corner_cotangents
 
 __all__ = ["mean_curvature_normal"]
 
 
-def mean_curvature_normal(V, F):
+def mean_curvature_normal(V, F=None):
     """Gradient of the total surface area with respect to every vertex, ``-(L @ V)``.
 
     Proposition 5.7 / equation (5.22): ``grad_p A = 1/2 sum_j (cot a_j + cot
@@ -35,6 +35,7 @@ def mean_curvature_normal(V, F):
         Vertex positions.
     F : (m, 3) int array
         Triangles.
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
 
     Returns
     -------
@@ -61,7 +62,7 @@ def mean_curvature_normal(V, F):
     >>> bool(np.allclose(H, 1 / 2.0, rtol=1e-12))        # exact: see mean_curvature
     True
     """
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     # sum_j w_ij (V_i - V_j) equals -(L V)_i, but differences first avoid the
     # cancellation of |V| ~ R down to |L V| ~ h^2 / R (error eps R / h, not eps R^2 / h^2);
     # summed face by face, without assembling L

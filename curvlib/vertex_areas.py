@@ -4,7 +4,7 @@ import numpy as np
 
 from . import _tol
 from ._corners import corner_sum, corners
-from .check_mesh import MeshError, _some, check_mesh
+from .check_mesh import MeshError, _some, check_mesh, _mesh_arg
 
 __all__ = ["vertex_areas", "corner_areas", "VERTEX_AREA_KINDS"]
 
@@ -14,7 +14,7 @@ VERTEX_AREA_KINDS = ("mixed", "barycentric", "circumcentric")
 _NEXT1, _NEXT2 = [1, 2, 0], [2, 0, 1]  # column i -> i+1, i+2 (np.roll(x, -1), np.roll(x, -2))
 
 
-def corner_areas(V, F, kind="mixed"):
+def corner_areas(V, F=None, kind="mixed"):
     """Share of each triangle's area given to each of its corners.
 
     Parameters
@@ -23,6 +23,7 @@ def corner_areas(V, F, kind="mixed"):
         Vertex positions.
     F : (m, 3) int array
         Triangles.
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
     kind : {"mixed", "barycentric", "circumcentric"}, optional
         ``"barycentric"``: a third of the area to each corner.
         ``"circumcentric"``: the part of the Voronoi cell of the corner inside
@@ -50,7 +51,7 @@ def corner_areas(V, F, kind="mixed"):
     """
     if kind not in VERTEX_AREA_KINDS:
         raise MeshError(f"unknown vertex area kind {kind!r}; choose one of {', '.join(VERTEX_AREA_KINDS)}")
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     return _corner_areas(corners(V, F), kind).T.copy()
 
 
@@ -93,7 +94,7 @@ def _corner_areas_block(dot, cross2, l_sq, kind):
     return C
 
 
-def vertex_areas(V, F, kind="mixed"):
+def vertex_areas(V, F=None, kind="mixed"):
     """Area of the dual cell of every vertex.
 
     The pointwise curvatures of curvlib are integrated curvatures divided by
@@ -105,6 +106,7 @@ def vertex_areas(V, F, kind="mixed"):
         Vertex positions.
     F : (m, 3) int array
         Triangles.
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
     kind : {"mixed", "barycentric", "circumcentric"}, optional
         The dual cell; see :func:`corner_areas`. ``"mixed"`` (default) is
         always positive on non-degenerate meshes and sums to the total area.
@@ -128,7 +130,7 @@ def vertex_areas(V, F, kind="mixed"):
     """
     if kind not in VERTEX_AREA_KINDS:
         raise MeshError(f"unknown vertex area kind {kind!r}; choose one of {', '.join(VERTEX_AREA_KINDS)}")
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     return _vertex_areas(corners(V, F), F, len(V), kind)
 
 

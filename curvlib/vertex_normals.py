@@ -4,7 +4,7 @@ import numpy as np
 
 from ._corners import corner_sum, corners, dot3
 from ._degenerate import degenerate_faces
-from .check_mesh import MeshError, check_mesh
+from .check_mesh import MeshError, check_mesh, _mesh_arg
 
 __all__ = ["vertex_normals", "VERTEX_NORMAL_WEIGHTINGS"]
 
@@ -12,7 +12,7 @@ __all__ = ["vertex_normals", "VERTEX_NORMAL_WEIGHTINGS"]
 VERTEX_NORMAL_WEIGHTINGS = ("area", "angle", "max", "uniform")
 
 
-def vertex_normals(V, F, weighting="area"):
+def vertex_normals(V, F=None, weighting="area"):
     """Unit normal at every vertex: a weighted average of the incident face normals.
 
     Parameters
@@ -21,6 +21,7 @@ def vertex_normals(V, F, weighting="area"):
         Vertex positions.
     F : (m, 3) int array
         Triangles; their right-hand normals (:func:`face_normals`) set the side.
+        Omit it to pass a mesh object (trimesh, PyVista) as `V`.
     weighting : {"area", "angle", "max", "uniform"}, optional
         Weight of the unit normal of face f at its corner at vertex i:
 
@@ -73,7 +74,7 @@ def vertex_normals(V, F, weighting="area"):
     """
     if weighting not in VERTEX_NORMAL_WEIGHTINGS:
         raise MeshError(f"unknown vertex normal weighting {weighting!r}; choose one of {', '.join(VERTEX_NORMAL_WEIGHTINGS)}")
-    V, F = check_mesh(V, F)
+    V, F = check_mesh(*_mesh_arg(V, F))
     return _vertex_normals(corners(V, F), F, len(V), weighting)
 
 
