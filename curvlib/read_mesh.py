@@ -806,28 +806,32 @@ def _vtk_counts_fit(path, raw, ext):
     the number of bytes in the file (for XML, times 1100: zlib compresses a
     zero-filled array at most about 1030 : 1).
     """
-    if ext == "vtk":
+    if ext == "vtk":   # keyword lines: found from the first byte of every line (binary blocks hold few newlines)
         keys = (b"POINTS", b"POLYGONS", b"TRIANGLE_STRIPS", b"VERTICES", b"LINES", b"CELLS", b"CELL_TYPES",
                 b"POINT_DATA", b"CELL_DATA", b"OFFSETS", b"CONNECTIVITY")
-        marks, limit = [b"\n" + k + b" " for k in keys], len(raw)
-    else:
-        marks, limit = [b"NumberOf"], 1100 * len(raw)
-    text = b"\n" + raw
-    for mark in marks:   # bytes.find: a scan at memchr speed, also over binary data
-        i = text.find(mark)
+        buf = np.frombuffer(raw, np.uint8)
+        heads = np.r_[0, np.flatnonzero(buf[:-1] == 10) + 1]
+        starts = heads[np.isin(buf[heads], np.frombuffer(b"PTVLCO", np.uint8))].tolist()
+        limit = len(raw)
+    else:              # every NumberOf...="n" attribute
+        starts, i = [], raw.find(b"NumberOf")
         while i >= 0:
-            skip = 1 if ext == "vtk" else 0        # the newline that starts a legacy mark
-            line = text[i + skip:i + skip + 200].split(b"\n", 1)[0]
-            if ext == "vtk":                     # POLYGONS 1681 5040: the numbers after the keyword
-                nums = re.findall(rb"\d+", line)[:2]
-            else:                                # NumberOfPoints="842": the quoted value
-                nums = re.findall(rb'^\w+="(\d+)"', line)
-                line = line.split(b" ", 1)[0]
-            big = [int(x) for x in nums if len(x) > 15 or int(x) > limit]
-            if big:
-                raise MeshError(f"{path}: {line.decode('ascii', 'replace').strip()!r} announces {big[0]} values, "
-                                f"more than a file of {len(raw)} bytes can hold (truncated or corrupt?)")
-            i = text.find(mark, i + 1)
+            starts.append(i)
+            i = raw.find(b"NumberOf", i + 1)
+        limit = 1100 * len(raw)
+    for i in starts:
+        line = raw[i:i + 200].split(b"\n", 1)[0]
+        if ext == "vtk":                     # POLYGONS 1681 5040: the numbers after the keyword
+            if not line.startswith(keys):
+                continue
+            nums = re.findall(rb"\d+", line)[:2]
+        else:                                # NumberOfPoints="842": the quoted value
+            nums = re.findall(rb'^\w+="(\d+)"', line)
+            line = line.split(b" ", 1)[0]
+        big = [int(x) for x in nums if len(x) > 15 or int(x) > limit]
+        if big:
+            raise MeshError(f"{path}: {line.decode('ascii', 'replace').strip()!r} announces {big[0]} values, "
+                            f"more than a file of {len(raw)} bytes can hold (truncated or corrupt?)")
 
 
 def _vtk_run(path, reader):
@@ -971,8 +975,19 @@ def _read_gltf(path):
         with warnings.catch_warnings(), np.errstate(all="ignore"):
             warnings.simplefilter("ignore")
             scene = trimesh.load_scene(str(path), process=False)
-            geoms = [g for g in scene.dump() if isinstance(g, trimesh.Trimesh)]
-            parts = [(np.asarray(g.vertices, np.float64), np.asarray(g.faces, np.int64)) for g in geoms]
+            parts = []
+            for node in scene.graph.nodes_geometry:   # each placement of a mesh, by its node's world transform
+                T, name = scene.graph[node]
+                g = scene.geometry.get(name)
+                if not isinstance(g, trimesh.Trimesh):  # points and lines primitives
+                    continue
+                v, f = np.asarray(g.vertices, np.float64), np.asarray(g.faces, np.int64)
+                T = np.asarray(T, np.float64)
+                if not (T == np.eye(4)).all():
+                    v = v @ T[:3, :3].T + T[:3, 3]
+                    if np.linalg.det(T[:3, :3]) < 0:    # a mirroring transform reverses the winding (glTF 2.0)
+                        f = f[:, ::-1]
+                parts.append((v, f))
     except (Exception, MemoryError) as err:   # noqa: BLE001 - trimesh raises many kinds on a malformed file
         detail = str(err).splitlines()[0][:200] if str(err) else ""
         raise MeshError(f"{path}: cannot read the glTF file ({type(err).__name__}{': ' + detail if detail else ''})") from None

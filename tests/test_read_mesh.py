@@ -687,10 +687,14 @@ def test_gltf_placed_by_node_transforms_and_malformed(tmp_path, sphere):
     shift[:3, 3] = [5, 0, 0]
     scene.add_geometry(trimesh.Trimesh(V, F, process=False), transform=shift)
     scene.add_geometry(trimesh.Trimesh(V, F, process=False))
+    mirror = np.diag([-1.0, 1, 1, 1])
+    mirror[:3, 3] = [0, 5, 0]
+    scene.add_geometry(trimesh.Trimesh(V, F, process=False), transform=mirror)
     scene.export(tmp_path / "two.glb")
     V2, F2 = curvlib.read_mesh(tmp_path / "two.glb")
-    assert len(V2) == 2 * len(V) and len(F2) == 2 * len(F)
-    assert np.isclose(V2[:, 0].max(), 5 + V[:, 0].max()) and np.isclose(V2[:, 0].min(), V[:, 0].min())
+    assert len(V2) == 3 * len(V) and len(F2) == 3 * len(F)
+    assert np.isclose(V2[:, 0].max(), 5 + V[:, 0].max()) and np.isclose(V2[:, 1].max(), 5 + V[:, 1].max())
+    assert curvlib.mean_curvature(V2, F2).min() > 0   # outward on all three, the mirrored one's winding reversed
     raw = (tmp_path / "two.glb").read_bytes()
     (tmp_path / "cut.glb").write_bytes(raw[: len(raw) // 2])
     _err(tmp_path / "cut.glb", r"cut\.glb: cannot read the glTF file \(\w+")
