@@ -42,6 +42,7 @@ sphinx:
     curvlib_book: book/_ext
     curvlib_api: book/_ext
     curvlib_proofs: book/_ext   # definitions and propositions numbered as in the chapter (5.1, ...)
+    curvlib_alt: book/_ext      # the cell's mystnb.image.alt on the frames of HTML animations too
   extra_extensions:
     - sphinx_proof
     - sphinx_exercise
