@@ -18,10 +18,11 @@ def built_book():
     """Build the whole book strictly once per test session (scripts/build_book.py).
 
     Set CURVLIB_REUSE_BOOK=1 to test an existing _build/html without rebuilding
-    (handy while working on the browser checks; never set in CI).
+    (handy while working on the browser checks; never set in CI); CURVLIB_REUSE_BUILD_DIR=<a _build folder>
+    tests that folder's html/ (and student/_build/html/) instead.
     """
-    if os.environ.get("CURVLIB_REUSE_BOOK") == "1" and (HTML / "index.html").exists():
-        return HTML
+    if os.environ.get("CURVLIB_REUSE_BOOK") == "1" and (_reused() / "html" / "index.html").exists():
+        return _reused() / "html"
     if _BUILD["failure"] is not None:  # pytest retries a failed session fixture for every test: build once
         pytest.fail(_BUILD["failure"], pytrace=False)
     proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "build_book.py")], cwd=ROOT,
@@ -36,6 +37,28 @@ def built_book():
 
 
 _BUILD = {"failure": None}
+
+
+def _reused():
+    """The _build folder CURVLIB_REUSE_BOOK=1 tests: the checkout's, or the one CURVLIB_REUSE_BUILD_DIR names
+    (a copy of another checkout's _build, to test its book without building here)."""
+    return pathlib.Path(os.environ.get("CURVLIB_REUSE_BUILD_DIR") or ROOT / "_build")
+
+
+@pytest.fixture(scope="session")
+def student_book(built_book):
+    """The student edition's HTML (scripts/student_edition.py book), built once per session after the reader
+    edition; CURVLIB_REUSE_BOOK=1 takes an existing one."""
+    html = (_reused() if os.environ.get("CURVLIB_REUSE_BOOK") == "1" else ROOT / "_build") / "student" / "_build" / "html"
+    if os.environ.get("CURVLIB_REUSE_BOOK") == "1" and (html / "index.html").exists():
+        return html
+    if _BUILD.get("student") is None:
+        proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "student_edition.py"), "book"], cwd=ROOT,
+                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        _BUILD["student"] = "" if proc.returncode == 0 else "student edition build failed:\n" + proc.stdout[-5000:]
+    if _BUILD["student"]:
+        pytest.fail(_BUILD["student"], pytrace=False)
+    return ROOT / "_build" / "student" / "_build" / "html"
 
 
 def chromium_path():
