@@ -63,7 +63,9 @@ sphinx:
     html_show_search_summary: false
     mathjax_path: mathjax/tex-svg-full.js
     # RequireJS resolves the widget manager (and the fonts it loads) against
-    # _static/ (curvlib-require-config.js), where `make vendor` put them
+    # _static/ (curvlib-require-config.js), where `make vendor` put them. myst-nb
+    # adds these only to a page that saved widget state, and today none does: the
+    # live sliders run in the notebooks only (tests/book/test_static_controls.py)
     nb_ipywidgets_js:
       require.min.js: {}
       curvlib-require-config.js: {}

@@ -1,7 +1,13 @@
 """Sphinx tweaks for the curvlib book.
 
 * ipywidgets' HTML manager calls the MathJax 2 API; a small shim
-  (book/_static/curvlib-mathjax2-shim.js) maps it onto MathJax 3.
+  (book/_static/curvlib-mathjax2-shim.js) maps it onto MathJax 3. myst-nb
+  adds the manager (RequireJS, @jupyter-widgets/html-manager: several MB)
+  only to a page whose notebook saved widget state, and the shim goes with
+  it. The pages build no widget in the book (a slider without a kernel
+  redraws nothing; their live sliders run only in the notebooks, and the
+  book has scrubbers over frames rendered at build time), so no page loads
+  either.
 * Matplotlib's ``to_jshtml`` animations link a Font Awesome stylesheet from a
   CDN that they do not need (their buttons are inline SVG); the link is
   removed from every page so that nothing asks for the network.
@@ -70,6 +76,17 @@ def _strip_cdn_links(app, doctree, docname):
             text = CDN_LINK.sub("", node.astext())
             node.children = [nodes.Text(text)]
             node.rawsource = text
+
+
+def _widget_shim_only_with_widgets(app, pagename, templatename, context, doctree):
+    """Keep the MathJax 2 shim only on a page that loads the widget manager (it serves nothing else)."""
+    scripts = context.get("script_files")
+    if not scripts:
+        return
+    name = lambda js: str(js) if not hasattr(js, "filename") else (js.filename or "")
+    if any("html-manager" in name(js) for js in scripts):
+        return
+    context["script_files"] = [js for js in scripts if "curvlib-mathjax2-shim" not in name(js)]
 
 
 def _launch_config(app, config):
@@ -157,4 +174,5 @@ def setup(app):
     app.connect("html-page-context", _launch_to_ipynb, priority=600)
     app.connect("doctree-resolved", _strip_cdn_links)
     app.connect("html-page-context", _drop_thebe, priority=900)
+    app.connect("html-page-context", _widget_shim_only_with_widgets, priority=900)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -54,7 +54,8 @@ def _figure_cells(page):
     root = pathlib.Path(__file__).resolve().parents[2]
     text = (root / f"{page}.md").read_text()
     cells = re.findall(r"```\{code-cell\}[^\n]*\n(.*?)```", text, flags=re.S)
-    return sum(1 for c in cells if re.search(r"^[^#\n]*\.show\(", c, flags=re.M))
+    shown = [c for c in cells if "remove-cell" not in c.split("\n", 1)[0]]   # a live widget's cell is not in the book
+    return sum(1 for c in shown if re.search(r"^[^#\n]*\.show\(", c, flags=re.M))
 
 
 def test_every_figure_cell_shows_a_figure(built_book):
@@ -111,10 +112,10 @@ def test_page_renders_offline(built_book, browser, page):
         assert ok, f"{page}: image {i} ({img.get_attribute('src')}) did not load"
         assert not _blank(img.screenshot()), f"{page}: image {i} is blank"
 
-    # widgets: every embedded widget view was rendered by the (local) widget manager
+    # widgets: none in the static book (without a kernel an ipywidget moves but redraws nothing; the live ones
+    # stay in the notebooks, and tests/book/test_static_controls.py drives the scrubbers that replace them)
     n_views = tab.locator("script[type='application/vnd.jupyter.widget-view+json']").count()
-    if n_views:
-        tab.wait_for_function(f"() => document.querySelectorAll('.jupyter-widgets').length >= {n_views}", timeout=30000)
+    assert n_views == 0, f"{page}: {n_views} ipywidgets embedded in the static page"
 
     # animations (matplotlib to_jshtml): stepping a frame changes the picture, without a kernel
     for i in range(tab.locator("div.animation").count()):
