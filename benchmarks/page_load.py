@@ -263,6 +263,7 @@ def main(argv=None):
     parser.add_argument("--runs", type=int, default=3, help="runs per page, the minimum is reported (default 3)")
     parser.add_argument("--out", default=str(ROOT / "benchmarks" / "page_load_results.md"))
     parser.add_argument("--pages", nargs="*", help="only these pages (e.g. book/intro)")
+    parser.add_argument("--json", help="also write every measurement to this JSON file")
     args = parser.parse_args(argv)
     dirs = [pathlib.Path(d) for d in args.html]
     if not dirs:
@@ -300,8 +301,9 @@ def main(argv=None):
     command = "python benchmarks/page_load.py " + " ".join(argv if argv is not None else sys.argv[1:])
     out = pathlib.Path(args.out)
     report(editions, args.runs, command.strip(), loads, out)
-    out.with_suffix(".json").write_text(json.dumps({"command": command.strip(), "runs": args.runs, "loads": loads,
-        "editions": [[label, str(d), commit, rows] for label, d, commit, rows in editions]}, indent=1))
+    if args.json:
+        pathlib.Path(args.json).write_text(json.dumps({"command": command.strip(), "runs": args.runs, "loads": loads,
+            "editions": [[label, str(d), commit, rows] for label, d, commit, rows in editions]}, indent=1))
     print(f"wrote {out}")
 
 

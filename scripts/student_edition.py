@@ -13,6 +13,28 @@ instructors (INSTRUCTOR_PAGES) are left out of the student edition entirely:
 its sources, table of contents, HTML, search index and notebooks; a link to
 one from another page becomes plain text.
 
+A page that would solve a programming exercise of the exercises page (for
+instance by computing the angle defect from scratch) marks that part as
+belonging to the full edition and may give the student edition something
+else in its place (the library call), between MyST comment lines::
+
+    % edition: full
+    ...text and code cells of the full (instructors') edition...
+    % edition: student
+    % ...what the student edition shows instead, every line a MyST comment
+    % (``% `` in front), so that the full edition neither shows nor runs it...
+    % edition: end
+
+The ``student`` part is optional (``% edition: full`` ... ``% edition: end``
+leaves the part out), and a page may have a ``student`` part alone. The full
+edition builds the page as written (the markers and the student part are
+comments); the student edition drops the full part and un-comments the
+student part (edition_text). A marker out of order, a region left open or a
+student line that is not a comment is an error. Check the student version of
+a page with ``scripts/build_page.py --student book/<page>.md``;
+tests/test_student_giveaways.py hands every function the student edition
+defines to every exercise checker and requires that each one fails.
+
 The notebooks (book/_ext/curvlib_notebook.py) are plain Jupyter notebooks:
 MyST turned into Markdown, the book's macros defined, a setup cell that
 imports or installs curvlib (from ``CURVLIB_REPOSITORY_URL``), and every
@@ -33,11 +55,56 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 INSTRUCTOR_PAGES = ("instructors",)
 DOC_ROLE = re.compile(r"\{doc\}`(?:([^`<]*?)\s*<)?([^`>]*?)>?`")
 FENCE = re.compile(r"^(`{3,}|:{3,})\{(solution|solution-start|solution-end)\}")
+EDITION = re.compile(r"^%\s*edition:\s*(\S+)\s*$")
+CODE_FENCE = re.compile(r"^(`{3,})\{code-cell\}")
+
+
+def edition_text(text):
+    """The student edition's version of a MyST page: ``% edition: full`` parts out, ``student`` parts in.
+
+    See the module docstring for the markers. Raises ValueError (with the
+    line number) for a marker out of order, an unknown one, a region left
+    open, a marker inside a code cell, or a line of a student part that is
+    not a MyST comment (it would show in the full edition).
+    """
+    out, state, opened, cell = [], None, 0, None
+    for number, line in enumerate(text.splitlines(keepends=True), 1):
+        if cell is None and (m := CODE_FENCE.match(line)):
+            cell = m.group(1)
+        elif cell is not None and line.rstrip() == cell:
+            cell = None
+        m = EDITION.match(line)
+        if m and cell is not None:
+            raise ValueError(f"line {number}: '% edition: {m.group(1)}' inside a code cell (a region holds whole cells)")
+        if m:
+            kind = m.group(1)
+            allowed = {None: ("full", "student"), "full": ("student", "end"), "student": ("end",)}[state]
+            if kind not in allowed:
+                raise ValueError(f"line {number}: '% edition: {kind}' where "
+                                 + " or ".join(f"'% edition: {k}'" for k in allowed) + " was expected")
+            opened = number if state is None else opened
+            state = None if kind == "end" else kind
+            continue
+        if state is None:
+            out.append(line)
+        elif state == "student":
+            if not line.startswith("%"):
+                raise ValueError(f"line {number}: a line of a '% edition: student' part must be a MyST comment "
+                                 f"(start with '% '), or the full edition shows it: {line.strip()[:60]!r}")
+            out.append(line[2:] if line.startswith("% ") else line[1:].lstrip(" "))
+    if state is not None:
+        raise ValueError(f"the '% edition: ...' region opened on line {opened} has no '% edition: end'")
+    return "".join(out)
 
 
 def strip_solutions(text):
-    """Remove solution blocks from a MyST document; returns (text, number removed)."""
-    lines, out, i, removed = text.splitlines(keepends=True), [], 0, 0
+    """Remove solution blocks from a MyST document; returns (text, number removed).
+
+    The page is first turned into its student version (edition_text), so that
+    everything the student edition leaves out goes in one step (this is what
+    ``scripts/build_page.py --student`` calls); the count is of solution blocks.
+    """
+    lines, out, i, removed = edition_text(text).splitlines(keepends=True), [], 0, 0
     while i < len(lines):
         m = FENCE.match(lines[i])
         if not m:
@@ -93,6 +160,12 @@ def unlink_instructor_pages(text):
     return DOC_ROLE.sub(plain, text)
 
 
+def student_page(text):
+    """A page of the student edition from its source: (text, solution blocks removed)."""
+    text, n = strip_solutions(text)
+    return unlink_instructor_pages(text), n
+
+
 def student_sources(src=None):
     """Write the student edition's sources (default: _build/student-src); returns (folder, solutions removed)."""
     src = pathlib.Path(src) if src is not None else ROOT / "_build" / "student-src"
@@ -103,8 +176,8 @@ def student_sources(src=None):
     for name in INSTRUCTOR_PAGES:
         (src / "book" / f"{name}.md").unlink(missing_ok=True)
     for page in (src / "book").rglob("*.md"):
-        text, n = strip_solutions(page.read_text())
-        page.write_text(unlink_instructor_pages(text))
+        text, n = student_page(page.read_text())
+        page.write_text(text)
         total += n
     config = yaml.safe_load((ROOT / "_config.yml").read_text())
     config["title"] = config["title"] + " (student edition)"

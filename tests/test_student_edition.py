@@ -100,3 +100,72 @@ def test_student_sources_have_no_instructors_page(tmp_path):
     assert "book/instructors" not in [c["file"] for part in toc["parts"] for c in part["chapters"]]
     for page in (src / "book").glob("*.md"):  # nothing links to the missing page (a strict build would fail)
         assert not re.search(r"\{doc\}`[^`]*instructors", page.read_text()), page.name
+
+
+EDITIONS = """Shared text.
+
+% edition: full
+From scratch:
+
+```{code-cell} ipython3
+FROM-SCRATCH = 1
+```
+% edition: student
+% From the library:
+%
+% ```{code-cell} ipython3
+% LIBRARY-CALL = 2
+% ```
+% edition: end
+
+% edition: full
+Only in the full edition: FULL-ONLY.
+% edition: end
+
+% edition: student
+% Only in the student edition.
+% edition: end
+
+More shared text.
+"""
+
+
+def test_edition_regions_swap_in_the_student_edition():
+    text, n = student_edition.strip_solutions(EDITIONS)
+    assert n == 0
+    for gone in ("FROM-SCRATCH", "FULL-ONLY", "From scratch", "% edition", "% From the library"):
+        assert gone not in text
+    assert "From the library:\n\n```{code-cell} ipython3\nLIBRARY-CALL = 2\n```\n" in text
+    for kept in ("Shared text.", "Only in the student edition.", "More shared text."):
+        assert kept in text
+
+
+def test_the_full_edition_sees_the_student_parts_as_comments_only():
+    # what MyST shows or runs in the full edition: every line that is not a MyST comment
+    shown = "".join(line for line in EDITIONS.splitlines(keepends=True) if not line.startswith("%"))
+    assert "FROM-SCRATCH" in shown and "FULL-ONLY" in shown
+    assert "LIBRARY-CALL" not in shown and "Only in the student edition" not in shown
+
+
+@pytest.mark.parametrize("bad, match", [
+    ("% edition: full\ntext\n", "has no '% edition: end'"),
+    ("% edition: student\n% text\n", "has no '% edition: end'"),
+    ("% edition: end\n", "line 1"),
+    ("% edition: full\n% edition: full\n% edition: end\n", "line 2"),
+    ("% edition: teacher\n% edition: end\n", "line 1"),
+    ("% edition: student\nnot a comment\n% edition: end\n", "must be a MyST comment"),
+    ("```{code-cell} ipython3\n% edition: full\n```\n% edition: end\n", "inside a code cell"),
+])
+def test_a_malformed_edition_region_is_an_error(bad, match):
+    with pytest.raises(ValueError, match=match):
+        student_edition.edition_text(bad)
+
+
+def test_the_book_pages_student_versions_are_well_formed():
+    marked = 0
+    for page in (ROOT / "book").glob("*.md"):
+        text = page.read_text()
+        marked += text.count("% edition: full")
+        out = student_edition.edition_text(text)          # raises on a malformed region
+        assert "% edition:" not in out, page.name
+    assert marked >= 5   # the pages that would solve a programming exercise have their full-edition parts
