@@ -882,8 +882,8 @@ def main():
                     help="keep the parts of an existing results.json that this run skips (--no-timing / --no-accuracy, "
                          "and with --only the accuracy rows of the other contenders)")
     ap.add_argument("--only", default=None,
-                    help="comma-separated contender names (exact) whose accuracy rows are measured; with --merge the "
-                         "other rows are kept from results.json (same resolutions)")
+                    help="semicolon-separated contender names (exact; some hold commas) whose accuracy rows are "
+                         "measured; with --merge the other rows are kept from results.json (same resolutions)")
     args = ap.parse_args()
     if args.report_only:
         with open(os.path.join(args.out, "results.json")) as fh:
@@ -927,7 +927,7 @@ def main():
     }
     only = None
     if args.only:
-        only = [c.strip() for c in args.only.split(",") if c.strip()]
+        only = [c.strip() for c in args.only.split(";") if c.strip()]
         unknown = [c for c in only if c not in contenders]
         if unknown:
             ap.error(f"--only: unknown contenders {unknown}; known: {list(contenders)}")
@@ -965,6 +965,9 @@ def main():
                     mine.setdefault("order", {}).update(entry["order"])
             for c in only:
                 data["commits"]["rows"][c] = head
+            rows = {data["commits"]["rows"].get(c) for c in data["contenders"]}
+            if len(rows) == 1:   # every row has now been measured at one commit: that is the accuracy's
+                data["commits"]["accuracy"] = rows.pop()
         else:
             data["accuracy"] = accuracy(contenders, resolutions)
             data["commits"]["accuracy"] = head
