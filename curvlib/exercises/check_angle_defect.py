@@ -36,17 +36,21 @@ def check_angle_defect(fn):
 
     Examples
     --------
-    >>> import numpy as np, curvlib.exercises
-    >>> def wrong(V, F):                       # the angle sum, in degrees, no boundary care
-    ...     P = V[F]
-    ...     a, b = np.roll(P, -1, 1) - P, np.roll(P, -2, 1) - P
-    ...     cos = (a * b).sum(2) / np.linalg.norm(a, axis=2) / np.linalg.norm(b, axis=2)
-    ...     return 360 - np.bincount(F.ravel(), np.degrees(np.arccos(cos)).ravel(), len(V))
+    >>> import numpy as np, curvlib, curvlib.exercises
+    >>> def flat(V, F):                        # clearly wrong: a defect of 0 everywhere
+    ...     return np.zeros(len(V))
     >>> try:
-    ...     curvlib.exercises.check_angle_defect(wrong)
+    ...     curvlib.exercises.check_angle_defect(flat)
     ... except AssertionError as err:
-    ...     print("degrees" in str(err))
-    True
+    ...     print("wrong angle defect" in str(err), "icosphere" in str(err))
+    True True
+    >>> def library(V, F):                     # the library's defect: switched off during the check
+    ...     return curvlib.angle_defect(V, F)
+    >>> try:
+    ...     curvlib.exercises.check_angle_defect(library)
+    ... except AssertionError as err:
+    ...     print(str(err).split(",")[0])
+    check_angle_defect: your function calls curvlib.angle_defect
     """
     check = "check_angle_defect"
     for mesh in _meshes():

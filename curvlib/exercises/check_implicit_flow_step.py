@@ -10,7 +10,8 @@ from ._checking import _as_array, _compare, _meshes, _run
 
 __all__ = ["check_implicit_flow_step"]
 
-_FORBIDDEN = ()
+# the library's own flow would do the whole exercise (its class too: every step goes through _raw_step)
+_FORBIDDEN = ("mean_curvature_flow", curvlib.MeanCurvatureFlow._raw_step)
 
 
 def _step(V, F, dt, *, sign=1.0, mass="mixed", rhs="M"):
@@ -28,7 +29,9 @@ def check_implicit_flow_step(fn):
     and ``M = curvlib.mass_matrix(V, F)`` (lumped, mixed areas). `fn` runs
     on a closed icosphere, a shaken torus and a shaken spherical cap, with
     a time step that moves the vertices by a few per cent of the size of
-    the mesh. Returns None if every new position agrees to 1e-6 x the
+    the mesh, and with curvlib's own flow
+    (:func:`curvlib.mean_curvature_flow`, :class:`curvlib.MeanCurvatureFlow`)
+    switched off. Returns None if every new position agrees to 1e-6 x the
     largest displacement; otherwise an AssertionError names the mesh,
     vertex, expected and obtained positions and the likely cause when
     known: an explicit step, the sign of L (the flow grows the surface), a
@@ -47,19 +50,21 @@ def check_implicit_flow_step(fn):
 
     Examples
     --------
-    >>> import curvlib, curvlib.exercises, scipy.sparse.linalg as spla
-    >>> def step(V, F, dt):
-    ...     L, M = curvlib.cotan_laplacian(V, F), curvlib.mass_matrix(V, F)
-    ...     return spla.spsolve((M - dt * L).tocsc(), M @ V)
-    >>> curvlib.exercises.check_implicit_flow_step(step)              # passes quietly
-    >>> def explicit(V, F, dt):
-    ...     L, M = curvlib.cotan_laplacian(V, F), curvlib.mass_matrix(V, F)
-    ...     return V + dt * spla.spsolve(M.tocsc(), L @ V)
+    >>> import curvlib, curvlib.exercises
+    >>> def library(V, F, dt):                 # the library's step: switched off during the check
+    ...     return curvlib.mean_curvature_flow(V, F, dt=dt, steps=1)
     >>> try:
-    ...     curvlib.exercises.check_implicit_flow_step(explicit)
+    ...     curvlib.exercises.check_implicit_flow_step(library)
     ... except AssertionError as err:
-    ...     print("explicit (forward Euler) step" in str(err))
-    True
+    ...     print(str(err).split(",")[0])
+    check_implicit_flow_step: your function calls curvlib.mean_curvature_flow
+    >>> def standing_still(V, F, dt):          # clearly wrong: nothing moves
+    ...     return V.copy()
+    >>> try:
+    ...     curvlib.exercises.check_implicit_flow_step(standing_still)
+    ... except AssertionError as err:
+    ...     print("wrong new position" in str(err), "icosphere" in str(err))
+    True True
     """
     check = "check_implicit_flow_step"
     for mesh in _meshes():
