@@ -16,6 +16,11 @@ lists i itself and its neighbours (the k-ring pattern of
   the better choice there.
 * :func:`knn_pattern`: each point and its ``k`` nearest other points
   (``cKDTree.query``).
+
+The integrating estimators (:func:`curvlib.normal_cycle_curvature`,
+:func:`curvlib.corrected_curvature`) sum per-face measures instead: their
+``radius=`` neighbourhood is the set of faces that touch a vertex's ball,
+summed by :func:`ball_face_sums` (one implementation for both).
 """
 
 import numbers
@@ -86,6 +91,36 @@ def ball_pattern(P, radius, keep=None):
     pairs = cKDTree(P[ids]).query_pairs(radius, output_type="ndarray")   # i < j, each pair once
     i, j = ids[pairs[:, 0]], ids[pairs[:, 1]]
     return _pattern(np.concatenate([ids, i, j]), np.concatenate([ids, j, i]), n)
+
+
+def ball_face_sums(V, F, radius, X):
+    """(k, n): the sums of the (m, k) face values X over the faces touching each vertex's ball.
+
+    The ball of vertex i: the referenced vertices within `radius` of it, and i
+    itself (:func:`ball_pattern`); face f counts once for i if any of its
+    vertices is in that ball (the faces its rim cuts count whole). Unreferenced
+    vertices get 0. The integrating estimators (:func:`curvlib.normal_cycle_curvature`,
+    :func:`curvlib.corrected_curvature`) sum their per-face measures with it.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [3, 0, 0], [3, 1, 0]])
+    >>> F = np.array([[0, 1, 2], [1, 3, 4]])
+    >>> ball_face_sums(V, F, 0.5, np.array([[1.0], [10.0]]))        # a ball smaller than every edge
+    array([[ 1., 11., 1., 10., 10.]])
+    >>> ball_face_sums(V, F, 1.5, np.array([[1.0], [10.0]]))[0, 2]  # vertex 1 is near 2: face 1 joins
+    np.float64(11.0)
+    """
+    n, m = len(V), len(F)
+    referenced = np.bincount(F.ravel(), minlength=n) > 0
+    B = ball_pattern(V, radius, referenced)
+    it = B.indices.dtype
+    FV = sp.csr_matrix((np.ones(3 * m, dtype=np.int32), F.ravel().astype(it), np.arange(0, 3 * m + 1, 3, dtype=it)),
+                       shape=(m, n))
+    ST = FV @ B                                   # (m, n): face f, the vertices whose ball it touches
+    ST = sp.csr_matrix((np.ones(ST.nnz), ST.indices, ST.indptr), shape=ST.shape)
+    return np.ascontiguousarray((ST.T @ X).T)
 
 
 def knn_pattern(P, k, tree=None):

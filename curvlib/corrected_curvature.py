@@ -2,6 +2,7 @@
 
 import numpy as np
 
+from ._neighbourhoods import ball_face_sums, check_rings_or_radius
 from ._rusink_core import _blocks, _cross, _dot, _gather, max_normals
 from ._tensor_frames import (Curvature, _tangent_frames_cm, check_normals, check_rings, face_star,
                              principal_from_tensor, result)
@@ -30,7 +31,7 @@ def _face_measures(V, F, U):
     return mu0, mu1, mu2, muXY
 
 
-def corrected_curvature(V, F=None, *, rings=1, normals=None, hk="tensor"):
+def corrected_curvature(V, F=None, *, rings=None, radius=None, normals=None, hk="tensor"):
     """Curvatures from the interpolated corrected curvature measures (CGAL 6's estimator).
 
     With the vertex normals u linearly interpolated on each face
@@ -44,8 +45,16 @@ def corrected_curvature(V, F=None, *, rings=1, normals=None, hk="tensor"):
       ``u0j = uj - u0`` (the anisotropic measure, ``muXY[X, Y] = ½ ū.(u02[Y]
       (X x x01) - u01[Y] (X x x02))``, as in CGAL), ``~ -II mu0``.
 
-    Per vertex the measures are summed over a neighbourhood (the faces that
-    touch its ``(rings - 1)``-ring; default 1: the incident faces). The
+    Per vertex the measures are summed over a neighbourhood: the faces that
+    touch its ``(rings - 1)``-ring (default 1: the incident faces), or, with
+    ``radius=r`` instead, the faces that touch a vertex within Euclidean
+    distance r of it (and always its incident faces), the ball B(v, r) of
+    the paper [1]_ up to the faces its rim cuts, which count whole (the
+    same ball as :func:`normal_cycle_curvature`'s `radius`). A fixed r
+    stands still as the mesh is refined, where rings shrink with the edges;
+    a larger r averages more (noise, and real features). The ball is
+    Euclidean: where two sheets of the surface come closer than r it takes
+    faces of both, use `rings` there. The
     principal curvatures and directions are the eigen-decomposition of
     ``-sym(sum muXY) / sum mu0`` restricted to the vertex's tangent plane
     (orthonormal frame of its normal u), as CGAL does (it adds a large
@@ -82,6 +91,9 @@ def corrected_curvature(V, F=None, *, rings=1, normals=None, hk="tensor"):
         Omit it to pass a mesh object (trimesh, PyVista) as `V`.
     rings : int, optional
         Neighbourhood size (default 1, the incident faces).
+    radius : float, optional
+        Instead of `rings`: a metric neighbourhood, in the mesh's length
+        unit (see above).
     normals : (n, 3) float array, optional
         Vertex normals u (e.g. exact ones); default Max's weights.
     hk : {"tensor", "measures"}, optional
@@ -98,7 +110,8 @@ def corrected_curvature(V, F=None, *, rings=1, normals=None, hk="tensor"):
     Raises
     ------
     MeshError
-        For a bad `rings`, `hk` or `normals`.
+        For a bad `rings`, `radius` (not a positive finite number), `hk` or
+        `normals`, or for `rings` and `radius` given together.
 
     References
     ----------
@@ -120,8 +133,13 @@ def corrected_curvature(V, F=None, *, rings=1, normals=None, hk="tensor"):
     >>> m = curvlib.corrected_curvature(s.V, s.F, normals=s.N, hk="measures")
     >>> bool(np.allclose(m.H, 0.5, rtol=1e-12))        # the mu1 measure, exact normals: exact H
     True
+    >>> c = curvlib.corrected_curvature(s.V, s.F, radius=0.5)   # a ball of radius 0.5 instead of rings
+    >>> bool(np.allclose(c.H, 0.5, rtol=0.05))
+    True
     """
-    rings = check_rings(rings)
+    rings, radius = check_rings_or_radius(rings, radius, default_rings=1)
+    if radius is None:
+        rings = check_rings(rings)
     if hk not in _HK:
         raise MeshError(f"unknown hk {hk!r}; choose one of {', '.join(_HK)}")
     V, F = check_mesh(*_mesh_arg(V, F))
@@ -129,7 +147,9 @@ def corrected_curvature(V, F=None, *, rings=1, normals=None, hk="tensor"):
     VT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(F.T)
     UT = max_normals(VT, FT, n) if normals is None else np.ascontiguousarray(check_normals(normals, n).T)
     X = _face_measures_cm(VT, FT, UT)
-    if rings == 1:  # the incident faces: one bincount per measure
+    if radius is not None:   # the faces touching each vertex's ball (as normal_cycle_curvature)
+        S = ball_face_sums(V, F, radius, X.T)
+    elif rings == 1:  # the incident faces: one bincount per measure
         f = FT.ravel()
         S = np.stack([np.bincount(f, weights=np.tile(x, 3), minlength=n) for x in X])
     else:

@@ -47,7 +47,7 @@ def _dispatch():
         "rusinkiewicz": (rusinkiewicz_curvature, ("normals", "area")),
         "quadric": (quadric_curvature, ("rings", "normals", "radius")),
         "normal_cycle": (normal_cycle_curvature, ("rings", "radius")),
-        "corrected": (corrected_curvature, ("rings", "normals", "hk")),
+        "corrected": (corrected_curvature, ("rings", "normals", "hk", "radius")),
         "jet": (jet_curvature, ("rings", "degree", "normals", "radius")),
     }
 
@@ -77,8 +77,8 @@ def curvature(V, F=None, method="rusinkiewicz", **options):
     ``"normal_cycle"``      Cohen-Steiner & Morvan 2003 tensor       ``rings`` (2), ``radius``
                             over k-rings (or a ball: ``radius``)
     ``"corrected"``         corrected curvature measures (2020)      ``rings`` (1), ``normals``
-                                                                     (Max), ``hk`` ("measures"
-                                                                     or "tensor")
+                            over ring stars (or a ball: ``radius``)  (Max), ``hk`` ("tensor"
+                                                                     or "measures"), ``radius``
     ``"jet"``               osculating-jet fit (Cazals & Pouget      ``rings`` (2), ``degree`` (3),
                             2003) over k-rings; degree 2 is          ``normals`` (angle-weighted),
                             "quadric"                                ``radius``
@@ -97,13 +97,12 @@ def curvature(V, F=None, method="rusinkiewicz", **options):
 
     ``radius`` (a length in the mesh's unit) replaces ``rings`` for the
     methods that fit or integrate over a neighbourhood ("quadric", "jet",
-    "normal_cycle"): a Euclidean ball, as trimesh's ball measures and
+    "normal_cycle", "corrected"): a Euclidean ball, as trimesh's ball measures and
     PyMeshLab's scale-dependent fits use; give one of the two. "taubin" and
     "rusinkiewicz" take neither: they are one-ring formulas by construction
     (Taubin weights each edge by the areas of its two faces, Rusinkiewicz
     each face by the vertex's corner area), and a wider version of either
-    is a different estimator. "corrected" sums its measures over ring
-    stars (``rings``) only.
+    is a different estimator.
 
     ``area`` takes the same values wherever it is an option
     (:data:`AREA_KINDS`: "mixed", "barycentric", "circumcentric",

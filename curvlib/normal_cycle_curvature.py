@@ -2,10 +2,8 @@
 
 import numpy as np
 
-import scipy.sparse as sp
-
 from ._ncycle_core import face_normals_and_area_normals, face_tensors, halfedge_twins, star_sums
-from ._neighbourhoods import ball_pattern, check_rings_or_radius
+from ._neighbourhoods import ball_face_sums, check_rings_or_radius
 from ._rusink_core import _dot
 from ._tensor_frames import _tangent_frames_cm, check_rings, principal_from_tensor, result
 from .check_mesh import check_mesh, _mesh_arg
@@ -107,7 +105,7 @@ def normal_cycle_curvature(V, F=None, *, rings=None, radius=None):
     if radius is None:
         S = star_sums(F, lo, hi, n, rings, Tf)    # (7, n): their sums over the neighbourhoods
     else:
-        S = _ball_sums(V, F, radius, Tf)
+        S = ball_face_sums(V, F, radius, Tf)
     Av = S[6]
     valid = (Av > 0) & (np.sqrt(_dot(NT, NT)) > 0.5)
     Tv = S[:6] / np.where(valid, Av, 1.0)
@@ -122,20 +120,3 @@ def normal_cycle_curvature(V, F=None, *, rings=None, radius=None):
     kmin, kmax, dmin, dmax = principal_from_tensor(c, -b, a, T1.T, T2.T)   # tr(T) I - T
     return result(kmin, kmax, dmin, dmax, valid)
 
-
-def _ball_sums(V, F, radius, X):
-    """(k, n): the sums of the (m, k) face values X over the faces touching each vertex's ball.
-
-    The ball of vertex i: the referenced vertices within `radius` of it, and i
-    itself (:func:`curvlib._neighbourhoods.ball_pattern`); face f counts once for
-    i if any of its vertices is in that ball. Unreferenced vertices get 0.
-    """
-    n, m = len(V), len(F)
-    referenced = np.bincount(F.ravel(), minlength=n) > 0
-    B = ball_pattern(V, radius, referenced)
-    it = B.indices.dtype
-    FV = sp.csr_matrix((np.ones(3 * m, dtype=np.int32), F.ravel().astype(it), np.arange(0, 3 * m + 1, 3, dtype=it)),
-                       shape=(m, n))
-    ST = FV @ B                                   # (m, n): face f, the vertices whose ball it touches
-    ST = sp.csr_matrix((np.ones(ST.nnz), ST.indices, ST.indptr), shape=ST.shape)
-    return np.ascontiguousarray((ST.T @ X).T)

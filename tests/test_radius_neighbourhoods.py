@@ -33,7 +33,7 @@ def test_knn_pattern_holds_each_point_and_its_k_nearest(rng):
         assert set(M[i].indices) == set(want[i])
 
 
-@pytest.mark.parametrize("fn", FITS)
+@pytest.mark.parametrize("fn", FITS + [curvlib.normal_cycle_curvature, curvlib.corrected_curvature])
 @pytest.mark.parametrize("bad", [0, -1.0, np.nan, np.inf, True, "1"])
 def test_bad_radius_is_a_value_error_naming_it(fn, bad):
     s = curvlib.shapes.icosphere(2)
@@ -42,14 +42,14 @@ def test_bad_radius_is_a_value_error_naming_it(fn, bad):
     assert isinstance(info.value, ValueError)
 
 
-@pytest.mark.parametrize("method", ["quadric", "jet"])
+@pytest.mark.parametrize("method", ["quadric", "jet", "normal_cycle", "corrected"])
 def test_rings_and_radius_together_are_refused(method):
     s = curvlib.shapes.icosphere(2)
     with pytest.raises(curvlib.MeshError, match="give rings or radius, not both"):
         curvlib.curvature(s.V, s.F, method=method, rings=2, radius=0.3)
 
 
-@pytest.mark.parametrize("method", ["quadric", "jet"])
+@pytest.mark.parametrize("method", ["quadric", "jet", "normal_cycle", "corrected"])
 def test_curvature_passes_radius_through(method):
     s = curvlib.shapes.torus(1.0, 0.4, 32)
     r = 2 * _mean_edge(s)
