@@ -30,6 +30,8 @@ What each reader does, so that the comparison is fair:
 libigl does not weld STL, so a second STL row compares like with like:
 curvlib with ``merge=False`` and trimesh with ``process=False`` (neither
 welds; libigl and PyVista as in the first row, PyVista still merging).
+VTK never welds either, so ``.vtk`` and ``.vtp`` also get a row with
+curvlib's ``merge=False``.
 
 A peer that is not installed is reported as missing. Writes are timed for
 curvlib (:func:`curvlib.write_mesh`) and trimesh (``Trimesh.export``).
@@ -187,6 +189,10 @@ def main(argv=None):
         path = _write_read_only(folder, V, F, ext, writer)
         if path is not None:
             rows.append((f"{ext} ({writer})", path.stat().st_size, _time_row(ext, path, readers, args.repeat)))
+            if ext in ("vtk", "vtp"):   # VTK does not weld: curvlib without welding too
+                rows.append((f"{ext}, no welding", path.stat().st_size,
+                             _time_row(ext, path, {"curvlib": lambda p: curvlib.read_mesh(p, merge=False),
+                                                   **{n: r for n, r in readers.items() if n != "curvlib"}}, args.repeat)))
     names = list(readers)
     lines = [
         "# Mesh I/O benchmark",
@@ -210,7 +216,8 @@ def main(argv=None):
         lines.append(f"| {ext} | {size / 1e6:.0f} MB | " + " | ".join(cells) + " | " + " | ".join(ratio) + " |")
     lines += ["", "A ratio below 1 means curvlib is faster. \"failed\" is a reader that cannot read the format "
               "(its exception is listed below). In the row \"stl, no welding\" curvlib (`merge=False`) and trimesh "
-              "(`process=False`) keep the three corners of every facet, as libigl does; PyVista still merges.",
+              "(`process=False`) keep the three corners of every facet, as libigl does; PyVista still merges. "
+              "In the rows \"vtk/vtp, no welding\" curvlib reads with `merge=False`, as VTK does (it never welds).",
               "", "What each reader returned (vertices, faces):", ""]
     for ext, _, times in rows:
         lines.append(f"- {ext}: " + "; ".join(f"{n} {times[n][1]}" for n in names))

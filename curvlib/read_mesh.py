@@ -162,14 +162,17 @@ def read_mesh(path, *, point_data=False, merge=True, return_info=False):
     VTK and glTF are read through the libraries that own them, measured in
     the same benchmark: VTK's legacy and XML readers are the reference
     implementation of formats with many encodings (base64, zlib, appended
-    data, two versions of the cell layout), and its binary ``.vtk`` reader
-    is faster than any numpy parse. VTK reads GLB about twice as fast as
-    trimesh, but trimesh parses glTF in Python and numpy, so a malformed
-    file ends in an exception that curvlib turns into a MeshError instead
-    of in compiled code; that weighed more. VTK is guarded: counts larger
-    than the file are rejected before VTK allocates for them, and its
-    messages (it reports a malformed file on stderr, often returning part
-    of the data) are captured and raised as the MeshError.
+    data, two versions of the cell layout), and VTK parses a binary
+    ``.vtk`` in a few hundredths of a second at 900k faces; most of
+    read_mesh's time on these files is its welding and validation, which
+    VTK does not do (the benchmark has rows with ``merge=False``). VTK's
+    glTF reader was faster than trimesh on the benchmark's GLB, but trimesh
+    parses glTF in Python and numpy, so a malformed file ends in an
+    exception, turned into a MeshError, and never in compiled code; that
+    weighed more. VTK is guarded: counts larger than the file are rejected
+    before VTK allocates for them, and its messages (it reports a malformed
+    file on stderr, often returning part of the data) are captured and
+    raised as the MeshError.
 
     Examples
     --------
@@ -193,7 +196,7 @@ def read_mesh(path, *, point_data=False, merge=True, return_info=False):
         raise MeshError(f"{path}: unknown mesh format {path.suffix!r}; read_mesh knows "
                         f".{', .'.join(MESH_FORMATS + READ_ONLY_FORMATS)}")
     raw = path.read_bytes()
-    if not raw.strip():
+    if not raw or raw.isspace():   # (isspace stops at the first other byte; strip would copy the file)
         raise MeshError(f"{path}: the file is empty")
     data = {}
     if ext == "obj":
