@@ -10,7 +10,18 @@ per-face data (area, unit normal, the mean of K and H over the face's
 corners) as ``.ply``, ``.vtp``, ``.npz`` or ``.csv``. With several meshes,
 ``-o`` names a directory and ``--format`` the file type. Errors (unreadable
 or invalid files, bad options) are reported in one line on stderr, exit
-status 2; progress goes to stderr on long runs.
+status 2.
+
+Progress goes to stderr, never to stdout (the summary there stays clean for
+piping). ``--progress auto`` (the default) shows it on long runs only
+(several meshes, a mesh of more than 100,000 faces or a file over 4 MB):
+a bar (:mod:`rich.progress`) over the meshes and over the stages of each
+(read, curvature, Gauss-Bonnet check, write) when stderr is a terminal,
+timestamped lines otherwise (logs and CI stay readable). ``bar`` and
+``lines`` show that form on every run, ``none`` no progress at all
+(warnings and errors still go to stderr). rich is imported only when a bar
+is shown; without it ``auto`` falls back to lines. While a bar is live and
+stdout is the same terminal, the bar is hidden as each summary is printed.
 """
 
 import argparse
@@ -21,6 +32,8 @@ import time
 import numpy as np
 
 _LARGE = 100_000   # faces; above this (or with several meshes), progress goes to stderr
+_LARGE_BYTES = 4_000_000   # or a file this large (its read is long already: the bar shows it)
+_PROGRESS = ("auto", "bar", "lines", "none")
 _OUT_FORMATS = (".ply", ".vtp", ".npz", ".csv")
 
 
@@ -36,7 +49,7 @@ def _parser():
     p.add_argument("--method", default="rusinkiewicz", choices=METHODS, help="estimator (default: rusinkiewicz)")
     p.add_argument("--rings", type=int, help="neighbourhood size in rings (quadric, normal_cycle, corrected, jet)")
     p.add_argument("--radius", type=float, help="instead of --rings: a ball of this radius, in the mesh's length unit "
-                   "(quadric, normal_cycle, jet)")
+                   "(quadric, normal_cycle, corrected, jet)")
     p.add_argument("--degree", type=int, help="jet degree, 2 to 4 (jet)")
     p.add_argument("--area", choices=AREA_KINDS, help="dual cells (cotan, dihedral) or corner areas (rusinkiewicz)")
     p.add_argument("--normals", choices=VERTEX_NORMAL_WEIGHTINGS,
@@ -45,6 +58,10 @@ def _parser():
                    "a directory, see --format)")
     p.add_argument("--format", choices=[s[1:] for s in _OUT_FORMATS], default="ply",
                    help="file type written into the -o directory with several meshes (default: ply)")
+    p.add_argument("--progress", choices=_PROGRESS, default="auto",
+                   help="progress on stderr: auto (default) on long runs only (several meshes, over 100,000 faces "
+                   "or a 4 MB file), a bar over meshes and stages when stderr is a terminal, else timestamped "
+                   "lines; bar or lines: that on every run; none: no progress. stdout gets the summary only")
     p.add_argument("--version", action="version", version=f"curvlib {__version__}")
     return p
 
@@ -155,62 +172,162 @@ def _outputs(args):
     return [out / name for name in names]
 
 
+class _Progress:
+    """Progress of a run on stderr: nothing, timestamped lines or a rich bar (see the module docstring).
+
+    ``file`` starts a mesh, ``stage`` reports the start of one of its stages
+    (read, curvature, Gauss-Bonnet check, write), ``done`` ends it, ``echo``
+    prints summary text to stdout (hiding a live bar while it does, so the
+    two never mix on one terminal) and ``close`` removes the bar.
+    """
+
+    def __init__(self, mode, names, t0):
+        self.mode, self.names, self.t0 = mode, names, t0
+        if mode == "auto":
+            self.kind = "bar" if _isatty(sys.stderr) else "lines"
+        else:
+            self.kind = mode
+        self.shown = mode in ("bar", "lines")      # auto: from the first long mesh on
+        self.bar, self.stages = None, None
+
+    def file(self, i, path, large):
+        self.i, self.name = i, path.name
+        if self.mode == "auto" and large:
+            self.shown = True
+        if self.shown and self.kind == "bar" and self.bar is None:
+            self._start_bar()         # falls back to lines in auto mode without rich
+        if self.bar is not None and self.bar_file != i:     # a new mesh: its stages from 0, its own clock
+            from rich.markup import escape
+
+            self.bar.reset(self.stage_task, total=None, description=escape(self.name))
+            self.bar_file = i
+
+    def stage(self, k, total, label, detail=None):
+        """Stage `k` (0-based) of `total` starts: `label` on the bar, `detail` (default `label`) as a line."""
+        if not self.shown:
+            return
+        self.stages = total
+        if self.kind == "lines":
+            where = f" {self.i + 1}/{len(self.names)} {self.name}:" if len(self.names) > 1 else ""
+            print(f"[{time.perf_counter() - self.t0:7.2f} s]{where} {detail or label}", file=sys.stderr, flush=True)
+        elif self.bar is not None:
+            from rich.markup import escape
+
+            self.bar.update(self.stage_task, total=total, completed=k,
+                            description=f"{escape(self.name)}: {escape(label)}")
+            self.bar.refresh()        # show each stage as it starts (stages are few)
+
+    def done(self):
+        if self.bar is not None:
+            self.bar.update(self.stage_task, completed=self.stages)
+            if self.files_task is not None:
+                self.bar.advance(self.files_task)
+
+    def echo(self, text):
+        pause = self.bar is not None and _isatty(sys.stdout)
+        if pause:                     # the bar and the summary share a terminal: hide it meanwhile
+            self.bar.stop()
+        print(text, flush=pause)
+        if pause:
+            self.bar.start()
+
+    def close(self):
+        if self.bar is not None:
+            self.bar.stop()
+            self.bar = None
+
+    def _start_bar(self):
+        try:
+            from rich.console import Console
+            from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+        except ImportError:
+            if self.mode == "bar":
+                raise ValueError("--progress bar needs the rich package (pip install rich); "
+                                 "use --progress lines") from None
+            self.kind = "lines"       # auto without rich: the plain lines
+            return
+        # a terminal: stderr is one (auto), or the bar was asked for (bar: control codes even into a file)
+        console = Console(file=sys.stderr, force_terminal=True)
+        self.bar = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                            console=console, transient=True, redirect_stdout=False, refresh_per_second=4)
+        self.files_task = None
+        if len(self.names) > 1:
+            self.files_task = self.bar.add_task("meshes", total=len(self.names), completed=self.i)
+        self.stage_task = self.bar.add_task("", total=None)
+        self.bar_file = None
+        self.bar.start()
+
+
+def _isatty(stream):
+    try:
+        return stream.isatty()
+    except (AttributeError, ValueError):     # no isatty, or closed
+        return False
+
+
 def _run(args):
     from .read_mesh import read_mesh
 
     outputs = _outputs(args)
-    t0 = time.perf_counter()
     many = len(args.mesh) > 1
-    for i, (mesh, out) in enumerate(zip(args.mesh, outputs)):
-        path = pathlib.Path(mesh)
-        V, F = read_mesh(path)
-        large = many or len(F) > _LARGE
-
-        def progress(msg):
-            if large:
-                where = f" {i + 1}/{len(args.mesh)} {path.name}:" if many else ""
-                print(f"[{time.perf_counter() - t0:7.2f} s]{where} {msg}", file=sys.stderr, flush=True)
-
-        if many and i:
-            print()
-        _one(args, path, V, F, out, progress)
+    report = _Progress(args.progress, args.mesh, time.perf_counter())
+    try:
+        for i, (mesh, out) in enumerate(zip(args.mesh, outputs)):
+            path = pathlib.Path(mesh)
+            try:
+                size = path.stat().st_size
+            except OSError:
+                size = 0              # read_mesh names the problem
+            report.file(i, path, many or size > _LARGE_BYTES)
+            stages = 3 if out is None else 4
+            report.stage(0, stages, "read", f"reading {path}")
+            V, F = read_mesh(path)
+            report.file(i, path, many or size > _LARGE_BYTES or len(F) > _LARGE)
+            _one(args, path, V, F, out, report, stages, blank=many and i > 0)
+            report.done()
+    finally:
+        report.close()
     return 0
 
 
-def _one(args, path, V, F, out, progress):
+def _one(args, path, V, F, out, report, stages, blank=False):
     from . import angle_defect, boundary_geodesic_curvature, curvature, euler_characteristic
     from .manifold import manifold
 
-    progress(f"read {len(V)} vertices, {len(F)} faces; computing {args.method} curvature")
+    report.stage(1, stages, f"{args.method} curvature",
+                 f"read {len(V)} vertices, {len(F)} faces; computing {args.method} curvature")
     c = curvature(V, F, args.method, **_options(args, V, F))
-    progress("curvature done; Gauss-Bonnet check")
+    report.stage(2, stages, "Gauss-Bonnet check", "curvature done; Gauss-Bonnet check")
     chi = euler_characteristic(V, F)
     total = float(angle_defect(V, F).sum() + boundary_geodesic_curvature(V, F).sum())
-    print(f"mesh      {path.name}: {len(V)} vertices, {len(F)} faces, Euler characteristic {chi}")
-    print(f"method    {args.method}")
+    lines = [""] if blank else []
+    say = lines.append
+    say(f"mesh      {path.name}: {len(V)} vertices, {len(F)} faces, Euler characteristic {chi}")
+    say(f"method    {args.method}")
     for name in ("K", "H", "kmin", "kmax"):
-        print(f"{name:<9} {_range(getattr(c, name))}")
+        say(f"{name:<9} {_range(getattr(c, name))}")
     nan = int((~np.isfinite(c.kmin)).sum())
     if nan:
-        print(f"undefined {nan} vertices (NaN: unreferenced or without an estimate)")
+        say(f"undefined {nan} vertices (NaN: unreferenced or without an estimate)")
     gap = total - 2 * np.pi * chi
-    print(f"Gauss-Bonnet  sum(angle defect) + sum(boundary turning) = {total:.12g}; "
-          f"2 pi chi = {2 * np.pi * chi:.12g}; difference {gap:.3g}")
+    say(f"Gauss-Bonnet  sum(angle defect) + sum(boundary turning) = {total:.12g}; "
+        f"2 pi chi = {2 * np.pi * chi:.12g}; difference {gap:.3g}")
     m = manifold(F, len(V))
     if not m.is_manifold:
         excess = int((m.edge_faces - 2).sum())
         from .check_mesh import _count
 
-        print(f"non-manifold  {_count(len(m.edges), 'edge')} used by more than two faces, "
-              f"{_count(len(m.vertices), 'vertex', 'vertices')} whose faces are not one fan (curvlib.manifold lists them)")
+        say(f"non-manifold  {_count(len(m.edges), 'edge')} used by more than two faces, "
+            f"{_count(len(m.vertices), 'vertex', 'vertices')} whose faces are not one fan (curvlib.manifold lists them)")
         if excess:
-            print(f"              the identity holds on manifold meshes only: each edge with c faces shifts the "
-                  f"sum by -(c - 2) pi, here -{excess} pi = {-np.pi * excess:.6g}; difference after that "
-                  f"{gap + np.pi * excess:.3g}")
+            say(f"              the identity holds on manifold meshes only: each edge with c faces shifts the "
+                f"sum by -(c - 2) pi, here -{excess} pi = {-np.pi * excess:.6g}; difference after that "
+                f"{gap + np.pi * excess:.3g}")
+    report.echo("\n".join(lines))
     if out is not None:
-        progress(f"writing {out}")
+        report.stage(3, stages, "write", f"writing {out}")
         _write(out, V, F, c)
-        print(f"wrote     {out}")
+        report.echo(f"wrote     {out}")
 
 
 if __name__ == "__main__":

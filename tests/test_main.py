@@ -155,7 +155,7 @@ def test_non_manifold_gauss_bonnet_explained(tmp_path, capsys):
     assert "non-manifold" not in capsys.readouterr().out
 
 
-@pytest.mark.parametrize("method", ["quadric", "jet", "normal_cycle"])
+@pytest.mark.parametrize("method", ["quadric", "jet", "normal_cycle", "corrected"])
 def test_radius_is_passed(sphere_file, capsys, method):
     V, F = curvlib.read_mesh(sphere_file)
     want = curvlib.curvature(V, F, method, radius=1.3)   # edges ~0.6: past the 1-ring
@@ -171,3 +171,88 @@ def test_radius_errors_exit_2(sphere_file, capsys):
         assert cli.main([str(sphere_file), *args]) == 2
         err = capsys.readouterr().err
         assert err.startswith("python -m curvlib: error: ") and message in err, (args, err)
+
+
+# --- progress: --progress {auto,bar,lines,none}, to stderr only -------------------------------------
+
+@pytest.fixture
+def two_files(sphere_file, tmp_path):
+    t = curvlib.shapes.torus(n_major=16)
+    torus_file = tmp_path / "torus[1].obj"          # brackets: rich markup must not eat them
+    curvlib.write_mesh(torus_file, t.V, t.F)
+    return [str(sphere_file), str(torus_file)]
+
+
+def _outputs_of(tmp_path, name, files, *options, capsys):
+    outdir = tmp_path / name
+    assert cli.main([*files, "-o", str(outdir), "--format", "npz", *options]) == 0
+    cap = capsys.readouterr()
+    return cap, {p.name: dict(np.load(p)) for p in sorted(outdir.iterdir())}
+
+
+def test_progress_bar_forced_shows_meshes_and_stages_and_changes_nothing(two_files, tmp_path, capsys):
+    pytest.importorskip("rich")
+    bar, bar_files = _outputs_of(tmp_path, "bar", two_files, "--progress", "bar", capsys=capsys)
+    none, none_files = _outputs_of(tmp_path, "none", two_files, "--progress", "none", capsys=capsys)
+    # the bar: rich's live display (control codes, as on a terminal) over the meshes and each one's stages
+    assert "\x1b[" in bar.err and "meshes" in bar.err and "2/2" in bar.err
+    for stage in ("read", "rusinkiewicz curvature", "Gauss-Bonnet check", "write"):
+        assert f"sphere.ply: {stage}" in bar.err and f"torus[1].obj: {stage}" in bar.err, stage
+    assert "1/2 sphere.ply" not in bar.err           # not the plain lines
+    # none: no progress at all; stdout (the summary) and the results are the same either way
+    assert none.err == ""
+    assert bar.out.replace(f"{tmp_path / 'bar'}", "OUT") == none.out.replace(f"{tmp_path / 'none'}", "OUT")
+    assert "\x1b" not in bar.out and "torus[1].obj: " in bar.out and "wrote" in bar.out
+    assert bar_files.keys() == none_files.keys() == {"sphere.npz", "torus[1].npz"}
+    for name in bar_files:
+        for key, x in bar_files[name].items():
+            assert np.array_equal(x, none_files[name][key], equal_nan=True), (name, key)
+
+
+def test_progress_none_even_on_long_runs_and_lines_even_on_short_ones(two_files, sphere_file, monkeypatch, capsys):
+    monkeypatch.setattr(cli, "_LARGE", 0)            # every mesh is "long": auto would show progress
+    assert cli.main([*two_files, "--progress", "none"]) == 0
+    cap = capsys.readouterr()
+    assert cap.err == "" and "sphere.ply: 162 vertices" in cap.out
+    monkeypatch.setattr(cli, "_LARGE", 10 ** 9)      # a short run: auto shows nothing, lines still do
+    assert cli.main([str(sphere_file)]) == 0
+    assert capsys.readouterr().err == ""
+    assert cli.main([str(sphere_file), "--progress", "lines"]) == 0
+    err = capsys.readouterr().err.splitlines()
+    assert [line.split("] ", 1)[1] for line in err] == [
+        f"reading {sphere_file}", "read 162 vertices, 320 faces; computing rusinkiewicz curvature",
+        "curvature done; Gauss-Bonnet check"]
+    assert all(line.startswith("[") and " s] " in line for line in err)
+
+
+def test_progress_auto_is_a_bar_on_a_terminal_and_lines_elsewhere(two_files, monkeypatch, capsys):
+    pytest.importorskip("rich")
+    assert cli.main(two_files) == 0                  # capsys: stderr is not a terminal, plain lines
+    err = capsys.readouterr().err
+    assert "1/2 sphere.ply: read 162 vertices" in err and "\x1b" not in err
+    monkeypatch.setattr(cli, "_isatty", lambda stream: True)
+    assert cli.main(two_files) == 0                  # "a terminal": the bar
+    err = capsys.readouterr().err
+    assert "\x1b[" in err and "torus[1].obj: Gauss-Bonnet check" in err and "1/2 sphere.ply" not in err
+    monkeypatch.setitem(sys.modules, "rich.console", None)     # rich missing: auto falls back to lines
+    assert cli.main(two_files) == 0
+    err = capsys.readouterr().err
+    assert "2/2 torus[1].obj: read" in err and "\x1b" not in err
+    assert cli.main([*two_files, "--progress", "bar"]) == 2     # ... and an asked-for bar is an error
+    assert "python -m curvlib: error: --progress bar needs the rich package" in capsys.readouterr().err
+
+
+def test_progress_bar_in_a_real_process_keeps_stdout_clean_and_help_light(sphere_file):
+    pytest.importorskip("rich")
+    bar, plain = _run(sphere_file, "--progress", "bar"), _run(sphere_file)
+    assert bar.returncode == plain.returncode == 0, bar.stderr
+    assert bar.stdout == plain.stdout and "\x1b" not in bar.stdout       # pipe-able: the summary only
+    assert "\x1b[" in bar.stderr and "sphere.ply: Gauss-Bonnet check" in bar.stderr and plain.stderr == ""
+    assert "--progress {auto,bar,lines,none}" in cli._parser().format_help()
+    # rich is imported only when a bar is shown: not by `import curvlib`, --help, or a run with lines
+    code = ("import sys, curvlib, curvlib.__main__ as m\n"
+            "try:\n    m.main(['--help'])\nexcept SystemExit:\n    pass\n"
+            f"m.main([{str(sphere_file)!r}, '--progress', 'lines'])\n"
+            "assert not [k for k in sys.modules if k.split('.')[0] == 'rich'], 'rich imported'\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
