@@ -93,7 +93,8 @@ def manifold(F, n=None):
     cols = np.concatenate([a2, b2])
     graph = sp.coo_matrix((np.ones(len(rows), np.int8), (rows, cols)), shape=(3 * m, 3 * m))
     _, label = connected_components(graph, directed=False)
-    pairs = np.unique(np.stack([flat, label], axis=1), axis=0)
-    fans = np.bincount(pairs[:, 0])
+    # one (vertex, corner fan) pair per fan, as one int64 key: np.unique on rows (axis=0) is about 20x slower
+    keys = np.unique(flat.astype(np.int64) * (3 * m) + label)
+    fans = np.bincount(keys // (3 * m))
     vertices = np.flatnonzero(fans > 1).astype(np.int64)
     return Manifold(bool(not bad.any() and len(vertices) == 0), topo.E[bad], topo.count[bad], vertices)
