@@ -1000,13 +1000,14 @@ def _commits(data):
 def commit_stamp(data):
     """The report's commit line: one commit for the accuracy, one for the timing, and the rows measured later."""
     c = _commits(data)
+    rows = {name: c["rows"].get(name, c["accuracy"]) for name in data.get("contenders", [])}
+    shas = list(rows.values())
+    base = max(dict.fromkeys(shas), key=shas.count) if shas else c["accuracy"]   # the commit most rows were measured at
     later = {}
-    for name in data.get("contenders", []):
-        sha = c["rows"].get(name, c["accuracy"])
-        if sha != c["accuracy"]:
+    for name, sha in rows.items():
+        if sha != base:
             later.setdefault(sha, []).append(name)
-    stamp = f"`{c['accuracy']}`" if c["accuracy"] == c["timing"] and not later else \
-        f"`{c['accuracy']}` (accuracy), `{c['timing']}` (timing)"
+    stamp = f"`{base}`" if base == c["timing"] and not later else f"`{base}` (accuracy), `{c['timing']}` (timing)"
     for sha, names in later.items():
         stamp += f"; the accuracy rows of {', '.join(names)} at `{sha}`"
     return stamp
