@@ -61,7 +61,10 @@ sphinx:
     # no search snippets: Sphinx would fetch() every hit's page source, which a
     # browser refuses on file:// (CORS errors); results show titles and links
     html_show_search_summary: false
-    mathjax_path: mathjax/tex-svg-full.js
+    # tex-svg.js (ams, newcommand, configmacros and autoload built in) instead of
+    # tex-svg-full.js: 170 kB less on every page; an extension a formula needs
+    # (\boldsymbol) is loaded on demand from _static/mathjax/input/tex/extensions/
+    mathjax_path: mathjax/tex-svg.js
     # RequireJS resolves the widget manager (and the fonts it loads) against
     # _static/ (curvlib-require-config.js), where `make vendor` put them. myst-nb
     # adds these only to a page that saved widget state, and today none does: the

@@ -4,6 +4,13 @@ _vendor/ is a Sphinx static path (see _config.yml), so these files end up in
 _build/html/_static/ and every page loads them locally: the built book needs
 no network to show its math (MathJax 3, SVG output: no web fonts) or its
 widgets (RequireJS and the ipywidgets HTML manager).
+
+All of MathJax's es5/ tree is copied: the pages load the smaller tex-svg.js
+component (_config.yml, mathjax_path), whose autoload extension fetches a TeX
+extension a formula needs (\\boldsymbol: input/tex/extensions/boldsymbol.js)
+from the same folder, by a <script> tag, which file:// allows;
+tests/book/test_notebook_render.py uses tex-svg-full.js. Font Awesome is
+not vendored here: the theme ships its webfonts (book/_ext/curvlib_book.py).
 """
 
 import pathlib

@@ -11,6 +11,10 @@
 * Matplotlib's ``to_jshtml`` animations link a Font Awesome stylesheet from a
   CDN that they do not need (their buttons are inline SVG); the link is
   removed from every page so that nothing asks for the network.
+* Page weight (issue 16: every page under 4 MB): the theme's SVG+JS Font
+  Awesome (``fontawesome.js``, 1.5 MB on every page) is removed after the
+  build; the icons come from the Font Awesome CSS and webfont that the
+  theme's stylesheet already carries (tests/book/test_page_weight.py).
 
 * Launch buttons (Binder, Colab) need the public address of the
   repository, which the sources cannot know: they appear when the build is
@@ -87,6 +91,28 @@ def _widget_shim_only_with_widgets(app, pagename, templatename, context, doctree
     if any("html-manager" in name(js) for js in scripts):
         return
     context["script_files"] = [js for js in scripts if "curvlib-mathjax2-shim" not in name(js)]
+
+
+FONTAWESOME_JS = re.compile(r'[ \t]*<script defer src="[^"]*_static/scripts/fontawesome\.js(\?[^"]*)?"></script>\n?')
+
+
+def _drop_fontawesome_js(app, exception):
+    """Remove the theme's Font Awesome script (1.5 MB, SVG+JS) from every page the build wrote.
+
+    pydata-sphinx-theme's stylesheet already carries Font Awesome's CSS and its webfonts
+    (_static/vendor/fontawesome/webfonts/, a font fetched only when an icon uses it), so the icons
+    show without the script, which only swaps each ``<i>`` for an inline SVG. The script tag is
+    written by the theme's layout template, out of reach of ``html-page-context``.
+    """
+    if exception is not None or app.builder.format != "html":
+        return
+    out = pathlib.Path(app.outdir)
+    for page in out.rglob("*.html"):
+        if page.relative_to(out).parts[0].startswith("_") or page.relative_to(out).parts[0] == "views":
+            continue
+        text = page.read_text(encoding="utf-8")
+        if "fontawesome.js" in text:
+            page.write_text(FONTAWESOME_JS.sub("", text), encoding="utf-8")
 
 
 def _launch_config(app, config):
@@ -175,4 +201,5 @@ def setup(app):
     app.connect("doctree-resolved", _strip_cdn_links)
     app.connect("html-page-context", _drop_thebe, priority=900)
     app.connect("html-page-context", _widget_shim_only_with_widgets, priority=900)
+    app.connect("build-finished", _drop_fontawesome_js)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
