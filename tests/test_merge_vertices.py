@@ -1,6 +1,5 @@
 """merge_vertices: exact and tolerance welding, index maps; the triangle-soup MeshWarning of curvature()."""
 
-import time
 import warnings
 
 import numpy as np
@@ -59,15 +58,13 @@ def test_errors():
         curvlib.merge_vertices(np.eye(2), [[0, 1, 1]])
 
 
-def test_exact_merge_is_fast():
+def test_exact_merge_on_a_large_input():
+    # its speed is measured in benchmarks/io_benchmark.py (the welded STL rows), not asserted here
     rng = np.random.default_rng(1)
     V = rng.random((500_000, 3))
     V = np.r_[V, V[:100_000]]
-    t = time.perf_counter()
     W, _, vmap = curvlib.merge_vertices(V, np.zeros((0, 3), int))
-    dt = time.perf_counter() - t
     assert len(W) == 500_000 and (vmap[500_000:] == np.arange(100_000)).all()
-    assert dt < 2.0   # about 0.1 s measured; generous for a shared machine, well below np.unique(axis=0) (~1 s)
 
 
 # ---- triangle soups warn in curvature() ----------------------------------------------------------
@@ -95,11 +92,16 @@ def test_no_warning_on_ordinary_meshes_with_boundary_or_unused_vertices():
         curvlib.curvature(V, [[0, 1, 2]], method="cotan")           # all boundary, but no coincident twins
 
 
-def test_soup_check_costs_nothing_on_closed_meshes():
-    from curvlib._mesh_warning import warn_if_soup
+def test_soup_check_counts_no_edges_on_closed_meshes(monkeypatch):
+    import curvlib._mesh_warning as mw
 
+    calls = []
+    real = mw.soup_fraction
+    monkeypatch.setattr(mw, "soup_fraction", lambda V, F: calls.append(1) or real(V, F))
     s = curvlib.shapes.icosphere(6)        # 40962 vertices < 81920 faces: the constant-time precheck returns
-    t = time.perf_counter()
-    for _ in range(100):
-        warn_if_soup(s.V, s.F)
-    assert (time.perf_counter() - t) / 100 < 1e-4   # measured about 1 microsecond per call
+    mw.warn_if_soup(s.V, s.F)
+    assert calls == []                     # no edge was counted
+    soup = s.V[s.F[:100]].reshape(-1, 3), np.arange(300).reshape(-1, 3)
+    with pytest.warns(curvlib.MeshWarning):
+        mw.warn_if_soup(*soup)             # more vertices than faces: now the edges are counted
+    assert calls == [1]

@@ -4,7 +4,6 @@ does not import sympy."""
 
 import subprocess
 import sys
-import time
 
 import numpy as np
 import pytest
@@ -188,7 +187,24 @@ def test_surface_of_revolution_matches_catalogue_torus(rng):
         np.testing.assert_allclose(rev.numeric(q)(U, W), T.numeric(q)(U, W), rtol=1e-12, atol=1e-14, err_msg=q)
 
 
-def test_numeric_bridge_broadcasts_and_is_fast():
+def _calls(f, n):
+    """How many Python and C function calls evaluating f at n points makes (sys.setprofile)."""
+    u = np.linspace(0.1, 6.0, n)
+    count = [0]
+
+    def profile(frame, event, arg):
+        if event in ("call", "c_call"):
+            count[0] += 1
+
+    sys.setprofile(profile)
+    try:
+        f(u, u[::-1])
+    finally:
+        sys.setprofile(None)
+    return count[0]
+
+
+def test_numeric_bridge_broadcasts_and_is_vectorised():
     S = catalogue.sphere(2)
     assert S.numeric("K")(np.zeros((4, 5)), 0.0).shape == (4, 5)       # constant, broadcast
     assert S.numeric("X")(np.zeros(7), np.zeros((2, 1))).shape == (2, 7, 3)
@@ -197,10 +213,10 @@ def test_numeric_bridge_broadcasts_and_is_fast():
     T = catalogue.torus(2, 1)
     f = T.numeric("K")
     U = np.random.default_rng(0).uniform(0, 6, 10 ** 6)
-    f(U[:5], U[:5])
-    t0 = time.perf_counter()
     K = f(U, U[::-1])
-    assert time.perf_counter() - t0 < 1.0
+    # vectorised: the number of numpy operations does not grow with the number of points (a Python loop
+    # over points would make one call per point); its speed is a benchmark matter, not asserted here
+    assert _calls(f, 5) == _calls(f, 5000) > 0
     np.testing.assert_allclose(K[:3], np.cos(U[::-1][:3]) / (2 + np.cos(U[::-1][:3])))
 
 
