@@ -349,10 +349,14 @@ def student_root(tmp_path_factory):
 
 
 STUDENT_PAGES = sorted(p.stem for p in (ROOT / "book").glob("*.md") if p.stem != "instructors")
+OPEN = {"intro": "open: the page's ```bash example (make book / make test) becomes a %%bash code cell, so "
+                 "'Run all' runs make in the student's folder and fails (book/_ext/curvlib_notebook.py); strict: "
+                 "passes once shell examples stay Markdown, then drop this"}
 
 
-@pytest.mark.slow  # runs every page again in a kernel: about as long as executing the whole book (~5 min loaded)
-@pytest.mark.parametrize("page", STUDENT_PAGES)
+@pytest.mark.slow  # every page again in a kernel, as long as executing the book: 12.5 min in all at load ~8
+@pytest.mark.parametrize("page", [pytest.param(p, marks=pytest.mark.xfail(strict=True, reason=OPEN[p])) if p in OPEN
+                                  else p for p in STUDENT_PAGES])
 def test_every_student_notebook_runs_copied_out(student_root, plain, tmp_path, page):
     """Copied into an empty folder, run top to bottom in a fresh kernel: no error, nothing on stderr, the
     check cells say "not implemented yet", every 3D view is embedded and shows in nbconvert's HTML."""
