@@ -2,7 +2,7 @@
 
 Reads triangle meshes (OBJ, PLY, OFF, STL and whatever :func:`curvlib.read_mesh`
 reads), computes the curvature with :func:`curvlib.curvature` (every
-estimator option: ``--rings`` or ``--radius``, ``--degree``, ``--area``, ``--normals``),
+estimator option: ``--rings`` or ``--radius``, ``--degree``, ``--no-interpolate``, ``--area``, ``--normals``),
 prints a summary per mesh (counts, Euler characteristic, ranges of K, H,
 kmin, kmax, the Gauss-Bonnet check, explained when non-manifold edges shift
 it) and optionally writes the per-vertex values and principal directions and
@@ -51,6 +51,9 @@ def _parser():
     p.add_argument("--radius", type=float, help="instead of --rings: a ball of this radius, in the mesh's length unit "
                    "(quadric, normal_cycle, corrected, jet)")
     p.add_argument("--degree", type=int, help="jet degree, 2 to 4 (jet)")
+    p.add_argument("--interpolate", action=argparse.BooleanOptionalAction, default=None,
+                   help="the fit passes through the vertex (the default); --no-interpolate: least squares with a "
+                        "constant term, more accurate on noisy meshes (quadric, jet)")
     p.add_argument("--area", choices=AREA_KINDS, help="dual cells (cotan, dihedral) or corner areas (rusinkiewicz)")
     p.add_argument("--normals", choices=VERTEX_NORMAL_WEIGHTINGS,
                    help="vertex normal weighting passed as normals= (rusinkiewicz, quadric, corrected, jet)")
@@ -73,7 +76,7 @@ def _range(x):
 
 def _options(args, V, F):
     """The estimator options given on the command line (curvature() rejects those a method does not take)."""
-    o = {k: getattr(args, k) for k in ("rings", "radius", "degree", "area") if getattr(args, k) is not None}
+    o = {k: getattr(args, k) for k in ("rings", "radius", "degree", "interpolate", "area") if getattr(args, k) is not None}
     if args.normals is not None:
         from .vertex_normals import vertex_normals
 

@@ -37,14 +37,18 @@ DEGREES = (2, 3, 4)
 
 
 @functools.lru_cache(maxsize=None)
-def layout(degree):
+def layout(degree, constant=False):
     """The monomials, moments and index tables of the degree-`degree` jet.
 
     Returns a dict: ``exps`` the unknowns' exponents ``(i, j)`` (degree 1
-    first: ``u, v, u^2, uv, v^2, u^3, ...``), ``moments`` the distinct
-    exponents of the matrix moments, each as a pair of monomial indices whose
-    product it is, ``M`` the (n, n) table of moment indices of the normal
-    matrix, ``n`` the number of unknowns.
+    first: ``u, v, u^2, uv, v^2, u^3, ...``; with `constant`, the constant
+    ``(0, 0)`` last), ``pairs`` the distinct matrix moments of degree 2 to
+    ``2 degree``, each as a pair of monomial indices whose product it is
+    (with `constant`, the moments ``sum u, sum v`` and the point count
+    follow them in ``mom``, not formed from pairs), ``M`` the (n, n) table
+    of moment indices of the normal matrix, ``n`` the number of unknowns,
+    ``nmom`` the number of matrix moments, ``npairs`` of those formed from
+    pairs.
     """
     exps = [(d - j, j) for d in range(1, degree + 1) for j in range(d + 1)]
     where = {e: k for k, e in enumerate(exps)}
@@ -54,9 +58,14 @@ def layout(degree):
         d1 = (i + j) // 2
         i1 = min(i, d1)
         pairs.append((where[(i1, d1 - i1)], where[(i - i1, j - (d1 - i1))]))
+    npairs = len(mom)
+    if constant:
+        exps.append((0, 0))
+        mom += [(1, 0), (0, 1), (0, 0)]
     mwhere = {e: k for k, e in enumerate(mom)}
     M = np.array([[mwhere[(a[0] + b[0], a[1] + b[1])] for b in exps] for a in exps])
-    return {"exps": exps, "pairs": pairs, "M": M, "n": len(exps), "nmom": len(mom)}
+    return {"exps": exps, "pairs": pairs, "M": M, "n": len(exps), "nmom": len(mom), "npairs": npairs,
+            "constant": constant}
 
 
 class _Workspace:
@@ -83,6 +92,10 @@ def _moments(idx, rows, npts, Vc, frames, lay, out, scale, D, z, mono):
 
     `frames` (3, 3, nb) are (t1, t2, n) of the block's vertices (frame,
     coordinate), `npts` their neighbour counts (the vertex itself excluded).
+    With a constant term (``lay["constant"]``) the constant monomial is not
+    formed (the padding would count in it): its moments ``sum u``,
+    ``sum v``, ``sum z`` are sums of the other monomials (to which the
+    padding adds zero) and the point count ``npts + 1`` is given.
     """
     for k in range(3):   # offsets q - p
         np.take(Vc[k], idx, out=D[k])
@@ -96,15 +109,22 @@ def _moments(idx, rows, npts, Vc, frames, lay, out, scale, D, z, mono):
     np.einsum("ckn,cn->kn", D, fs[1], out=mono[1])   # v / s
     np.einsum("ckn,cn->kn", D, fs[2], out=z)         # z / s
     exps = lay["exps"]
-    for k in range(2, lay["n"]):   # u^i v^j = u^(i-1) v^j * u (or u^0 v^(j-1) * v)
+    nm = lay["n"] - lay["constant"]   # monomials formed (the constant is not)
+    for k in range(2, nm):   # u^i v^j = u^(i-1) v^j * u (or u^0 v^(j-1) * v)
         i, j = exps[k]
         prev, f = (exps.index((i - 1, j)), 0) if i else (exps.index((i, j - 1)), 1)
         np.multiply(mono[prev], mono[f], out=mono[k])
     for k, (a, b) in enumerate(lay["pairs"]):
         np.einsum("kn,kn->n", mono[a], mono[b], out=out[k])
     m = lay["nmom"]
-    for k in range(lay["n"]):
+    for k in range(nm):
         np.einsum("kn,kn->n", z, mono[k], out=out[m + k])
+    if lay["constant"]:
+        p = lay["npairs"]
+        np.einsum("kn->n", mono[0], out=out[p])       # sum u
+        np.einsum("kn->n", mono[1], out=out[p + 1])   # sum v
+        np.add(npts, 1, out=out[p + 2])               # the points, the vertex included
+        np.einsum("kn->n", z, out=out[m + nm])        # sum z
 
 
 def _solve(S, lay, work=None):
@@ -186,12 +206,15 @@ def _solve(S, lay, work=None):
     return coef[[2, 3, 4, 0, 1]], ok
 
 
-def fit_all(V, starts, counts, indices, candidates, T1, T2, N, degree):
+def fit_all(V, starts, counts, indices, candidates, T1, T2, N, degree, interpolate=True):
     """Shape operators ``(3, n)`` and validity of the jet fits at the `candidates`.
 
     Row i's neighbourhood (i itself included) is ``indices[starts[i]:starts[i] + counts[i]]``.
+    With ``interpolate=False`` the jet has a constant term (one unknown
+    more, the vertex one of the data points; the constant is the last
+    unknown, so the first five are still ``u, v, u^2, uv, v^2``).
     """
-    lay = layout(degree)
+    lay = layout(degree, not interpolate)
     nv = len(V)
     Vc = [np.ascontiguousarray(V[:, k]) for k in range(3)]
     order = candidates[np.argsort(counts[candidates], kind="stable")]
@@ -209,7 +232,7 @@ def fit_all(V, starts, counts, indices, candidates, T1, T2, N, degree):
         """Moments and fits of the sorted vertices lo:hi (disjoint output columns per call)."""
         S = np.empty((lay["nmom"] + lay["n"], hi - lo))
         scale = np.empty(hi - lo)
-        ws = _Workspace(lay["n"])
+        ws = _Workspace(lay["n"] - lay["constant"])
         work = {}
         i = lo
         while i < hi:

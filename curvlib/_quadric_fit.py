@@ -123,12 +123,16 @@ class _Workspace:
                 self.i[:sz].reshape(K, nb), self.i[sz:2 * sz].reshape(K, nb))
 
 
-def _moments(idx, rows, Vc, frames, out, D, P):
+def _moments(idx, rows, Vc, frames, out, D, P, count=None):
     """The 17 distinct neighbourhood sums of one block into `out` (17, nb), from the padded index table `idx` (K, nb).
 
     `frames` (3, 3, nb) are (t1, t2, n) / h of the block's vertices (frame,
     coordinate); `Vc` the 3 coordinate arrays of all vertices; `D`, `P`
-    (3, K, nb) work buffers.
+    (3, K, nb) work buffers. With `count` (nb,) (the points of each
+    neighbourhood, the vertex included: the fit with a constant term),
+    `out` is (21, nb) and its last rows are ``sum x, sum y, count, sum z``
+    (the padding adds zero to the first two and the last; the count is
+    given, not summed).
     """
     for k in range(3):   # offsets q - p
         np.take(Vc[k], idx, out=D[k], mode="clip")   # (valid indices; 'raise' would buffer out)
@@ -146,16 +150,23 @@ def _moments(idx, rows, Vc, frames, out, D, P):
              (x2, z), (xy, z), (y2, z), (x, z), (y, z))        # x^2z xyz y^2z xz yz
     for k, (a, b) in enumerate(pairs):
         np.einsum("kn,kn->n", a, b, out=out[k])
+    if count is not None:   # the moments of the constant column
+        np.einsum("kn->n", x, out=out[17])
+        np.einsum("kn->n", y, out=out[18])
+        out[19] = count
+        np.einsum("kn->n", z, out=out[20])
 
 
 def _fit(S):
-    """Solve the Jacobi-scaled 5x5 normal equations of one block, column-wise.
+    """Solve the Jacobi-scaled 5x5 (or, with a constant term, 6x6) normal equations of one block, column-wise.
 
     Returns ``(coef, ok, ambiguous, Mn, rn, dg)``: the coefficients (a, b, c,
-    d, e) (5, nb), the vertices that certainly pass the conditioning test,
-    those the cheap bounds cannot decide (their scaled matrix Mn (n_amb, 5, 5)
-    and right-hand side rn (n_amb, 5) for an exact test, else None), and the
-    Jacobi scaling dg (5, nb); see :func:`fit_block`.
+    d, e) (5, nb) (and the constant f, (6, nb), when `S` has the 21 rows of
+    the fit with a constant term), the vertices that certainly pass the
+    conditioning test, those the cheap bounds cannot decide (their scaled
+    matrix Mn (n_amb, nu, nu) and right-hand side rn (n_amb, nu) for an exact
+    test, else None), and the Jacobi scaling dg (nu, nb); see
+    :func:`fit_block`. The bounds hold for ``nu = 6`` too (``lam_max <= 6``).
     """
     s40, s31, s22, s13, s04, s30, s21, s12, s03, s20, s11, s02 = S[:12]
     # phi = (x^2, xy, y^2, x, y)
@@ -164,26 +175,35 @@ def _fit(S):
          [s22, s13, s04, s12, s03],
          [s30, s21, s12, s20, s11],
          [s21, s12, s03, s11, s02]]
-    r = S[12:]
-    dg = np.sqrt(np.array([M[i][i] for i in range(5)]))
+    r = S[12:17]
+    nu = 5
+    if len(S) == 21:   # phi = (x^2, xy, y^2, x, y, 1)
+        s10, s01, s00 = S[17:20]
+        last = [s20, s11, s02, s10, s01]
+        for i in range(5):
+            M[i].append(last[i])
+        M.append(last + [s00])
+        r = S[[12, 13, 14, 15, 16, 20]]
+        nu = 6
+    dg = np.sqrt(np.array([M[i][i] for i in range(nu)]))
     dg[dg == 0] = 1.0   # (zero rows: a zero pivot below, rejected)
     idg = 1.0 / dg
-    A = [[None] * 5 for _ in range(5)]
-    for i in range(5):
+    A = [[None] * nu for _ in range(nu)]
+    for i in range(nu):
         for j in range(i + 1):
             A[i][j] = A[j][i] = M[i][j] * (idg[i] * idg[j])
     b = r * idg
     # LDL^T without pivoting; pivots d_j >= lam_min (Schur complements of leading blocks)
-    L = [[None] * 5 for _ in range(5)]
-    LD = [[None] * 5 for _ in range(5)]   # L[i][k] * D[k]
-    D = [None] * 5
+    L = [[None] * nu for _ in range(nu)]
+    LD = [[None] * nu for _ in range(nu)]   # L[i][k] * D[k]
+    D = [None] * nu
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        for j in range(5):
+        for j in range(nu):
             dj = A[j][j].copy()
             for k in range(j):
                 dj -= L[j][k] * LD[j][k]
             D[j] = dj
-            for i in range(j + 1, 5):
+            for i in range(j + 1, nu):
                 lij = A[i][j].copy()
                 for k in range(j):
                     lij -= L[i][k] * LD[j][k]
@@ -192,9 +212,9 @@ def _fit(S):
         Dm = np.array(D)
         pivots_ok = (Dm > 0.5 * _COND).all(axis=0)   # else lam_min <= min pivot < _COND <= _COND lam_max: fails
         # trace of Mn^-1 = sum_k |row k of L^-1|^2 / d_k >= 1 / lam_min
-        X = [[None] * 5 for _ in range(5)]
+        X = [[None] * nu for _ in range(nu)]
         tr = 1.0 / D[0]
-        for k in range(1, 5):
+        for k in range(1, nu):
             acc = 1.0
             for i in range(k):
                 xki = -L[k][i]
@@ -203,26 +223,26 @@ def _fit(S):
                 X[k][i] = xki
                 acc = acc + xki * xki
             tr = tr + acc / D[k]
-        # lam_min >= 1/tr, lam_max <= 5: tr < 1e9 passes; lam_min <= 5/tr, lam_max >= 1: tr > 1e11 fails
+        # lam_min >= 1/tr, lam_max <= nu <= 6: tr < 1e9 passes; lam_min <= nu/tr, lam_max >= 1: tr > 1e11 fails
         ok = pivots_ok & (tr < 0.1 / _COND)
         ambiguous = pivots_ok & ~ok & ~(tr > 10.0 / _COND)
         # solve L D L^T w = b
-        y = [None] * 5
-        for i in range(5):
+        y = [None] * nu
+        for i in range(nu):
             yi = b[i].copy()
             for k in range(i):
                 yi -= L[i][k] * y[k]
             y[i] = yi
-        w = [None] * 5
-        for i in range(4, -1, -1):
+        w = [None] * nu
+        for i in range(nu - 1, -1, -1):
             wi = y[i] / D[i]
-            for k in range(i + 1, 5):
+            for k in range(i + 1, nu):
                 wi -= L[k][i] * w[k]
             w[i] = wi
         coef = np.array(w) / dg
     Mn = rn = None
     if ambiguous.any():
-        Mn = np.array([[A[i][j][ambiguous] for j in range(5)] for i in range(5)]).transpose(2, 0, 1)
+        Mn = np.array([[A[i][j][ambiguous] for j in range(nu)] for i in range(nu)]).transpose(2, 0, 1)
         rn = b[:, ambiguous].T
     return coef, ok, ambiguous, Mn, rn, dg
 
@@ -264,10 +284,14 @@ def shape_operator(coef, h):
     return s11 / h, s12 / h, s22 / h
 
 
-def fit_all(V, starts, counts, indices, candidates, T1, T2, N, h):
+def fit_all(V, starts, counts, indices, candidates, T1, T2, N, h, interpolate=True):
     """Shape operators ``(3, n)`` and validity of the quadric fits at the `candidates`.
 
     Row i's neighbourhood (i itself included) is ``indices[starts[i]:starts[i] + counts[i]]``.
+    With ``interpolate=False`` the fit has a constant term (6 unknowns, the
+    vertex one of the data points); the shape operator of the fitted graph
+    above the vertex depends on its first and second derivatives only, so
+    :func:`shape_operator` is the same.
     The moments are gathered in blocks of about :data:`_BLOCK_PAIRS` pairs,
     the 5x5 systems solved in blocks of :data:`_FIT_BLOCK` vertices.
     """
@@ -281,7 +305,7 @@ def fit_all(V, starts, counts, indices, candidates, T1, T2, N, h):
     csorted = counts[order]
     ssorted = starts[order]
     total = len(order)
-    S = np.empty((17, total))
+    S = np.empty((17 if interpolate else 21, total))
     ws = _Workspace()
     i = 0
     while i < total:
@@ -299,7 +323,7 @@ def fit_all(V, starts, counts, indices, candidates, T1, T2, N, h):
             np.add(np.minimum(slot, c - 1), ssorted[i:j], out=pos)
             np.take(indices, pos, out=idx, mode="clip")
             np.copyto(idx, rows, where=slot >= c)
-        _moments(idx, rows, Vc, Fs[:, :, i:j], S[:, i:j], D, P)
+        _moments(idx, rows, Vc, Fs[:, :, i:j], S[:, i:j], D, P, None if interpolate else csorted[i:j])
         i = j
     shape = np.empty((3, total))
     ok = np.empty(total, dtype=bool)
@@ -307,7 +331,7 @@ def fit_all(V, starts, counts, indices, candidates, T1, T2, N, h):
         j = min(i + _FIT_BLOCK, total)
         coef, ok[i:j] = fit_block(S[:, i:j])
         coef[:, ~ok[i:j]] = 0.0
-        shape[:, i:j] = shape_operator(coef, h)
+        shape[:, i:j] = shape_operator(coef[:5], h)
     out = np.zeros((3, n))
     out[:, order] = shape
     valid = np.zeros(n, dtype=bool)

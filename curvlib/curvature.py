@@ -45,10 +45,10 @@ def _dispatch():
         "dihedral": (lambda V, F, **o: _from_hk(V, F, "dihedral", **o), ("area",)),
         "taubin": (taubin_curvature, ()),
         "rusinkiewicz": (rusinkiewicz_curvature, ("normals", "area")),
-        "quadric": (quadric_curvature, ("rings", "normals", "radius")),
+        "quadric": (quadric_curvature, ("rings", "normals", "radius", "interpolate")),
         "normal_cycle": (normal_cycle_curvature, ("rings", "radius")),
         "corrected": (corrected_curvature, ("rings", "normals", "hk", "radius")),
-        "jet": (jet_curvature, ("rings", "degree", "normals", "radius")),
+        "jet": (jet_curvature, ("rings", "degree", "normals", "radius", "interpolate")),
     }
 
 
@@ -73,7 +73,8 @@ def curvature(V, F=None, method="rusinkiewicz", **options):
     ``"rusinkiewicz"``      Rusinkiewicz 2004 (§5.7.1), default      ``normals`` (Max), ``area``
                                                                      ("mixed")
     ``"quadric"``           height-function fit over k-rings         ``rings`` (2), ``normals``
-                            (or a ball: ``radius``)                  (angle-weighted), ``radius``
+                            (or a ball: ``radius``)                  (angle-weighted), ``radius``,
+                                                                     ``interpolate`` (True)
     ``"normal_cycle"``      Cohen-Steiner & Morvan 2003 tensor       ``rings`` (2), ``radius``
                             over k-rings (or a ball: ``radius``)
     ``"corrected"``         corrected curvature measures (2020)      ``rings`` (1), ``normals``
@@ -81,7 +82,8 @@ def curvature(V, F=None, method="rusinkiewicz", **options):
                                                                      or "measures"), ``radius``
     ``"jet"``               osculating-jet fit (Cazals & Pouget      ``rings`` (2), ``degree`` (3),
                             2003) over k-rings; degree 2 is          ``normals`` (angle-weighted),
-                            "quadric"                                ``radius``
+                            "quadric"                                ``radius``, ``interpolate``
+                                                                     (True)
     ======================  =======================================  ===============================
 
     One result, one rule: every method returns ``H = (kmin + kmax) / 2``
@@ -102,7 +104,10 @@ def curvature(V, F=None, method="rusinkiewicz", **options):
     "rusinkiewicz" take neither: they are one-ring formulas by construction
     (Taubin weights each edge by the areas of its two faces, Rusinkiewicz
     each face by the vertex's corner area), and a wider version of either
-    is a different estimator.
+    is a different estimator. "quadric" and "jet" also take
+    ``interpolate`` (default True: the fit passes through the vertex;
+    False: least squares with a constant term, more accurate on noisy
+    meshes).
 
     ``area`` takes the same values wherever it is an option
     (:data:`AREA_KINDS`: "mixed", "barycentric", "circumcentric",

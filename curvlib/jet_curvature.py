@@ -5,6 +5,7 @@ import numpy as np
 from ._jet_fit import DEGREES, fit_all, layout
 from ._neighbourhoods import ball_pattern, check_rings_or_radius
 from ._quadric_fit import angle_normals, face_sharing, grow
+from .quadric_curvature import check_interpolate
 from ._tensor_frames import check_normals, check_rings, principal_from_tensor, result, tangent_frames
 from .check_mesh import check_mesh, _mesh_arg, MeshError
 
@@ -19,7 +20,7 @@ def _check_degree(degree):
     return int(degree)
 
 
-def jet_curvature(V, F=None, *, rings=None, degree=3, normals=None, radius=None):
+def jet_curvature(V, F=None, *, rings=None, degree=3, normals=None, radius=None, interpolate=True):
     """Principal curvatures and directions from a fitted osculating jet (degree 2, 3 or 4).
 
     At every vertex p with unit normal n and an orthonormal tangent frame
@@ -27,9 +28,12 @@ def jet_curvature(V, F=None, *, rings=None, degree=3, normals=None, radius=None)
     coordinates ``(u, v, z) = ((q - p).t1, (q - p).t2, (q - p).n)`` and the
     height function ``z = sum c_ij u^i v^j`` over all monomials with
     ``1 <= i + j <= degree`` is fitted by least squares (Cazals & Pouget's
-    osculating jet, CGAL's ``Jet_fitting_3``). There is no constant term:
-    the jet passes through p, as in :func:`quadric_curvature` (CGAL fits the
-    constant too). Before the normal equations are formed, u, v and z are
+    osculating jet, CGAL's ``Jet_fitting_3``). By default there is no
+    constant term: the jet passes through p, as in :func:`quadric_curvature`;
+    ``interpolate=False`` fits the constant too, as CGAL does (one unknown
+    more, p one of the data points), and the curvatures are then those of
+    the fitted graph at the point above p (f does not enter the formula,
+    only the first and second derivatives at u = v = 0). Before the normal equations are formed, u, v and z are
     divided by the vertex's RMS neighbour distance, so the system is
     scale-free and of order one; the coefficients are unscaled after the
     solve. The fitted graph's exact shape operator at the origin,
@@ -98,6 +102,12 @@ def jet_curvature(V, F=None, *, rings=None, degree=3, normals=None, radius=None)
         ball holds both, use `rings` there. A ball with too few points
         gets the same fallback as a ring neighbourhood (grown by 3 rings
         of edges, then the second attempt and the lower degrees).
+    interpolate : bool, optional
+        True (default): the jet passes through p (no constant term).
+        False: least squares with a constant term (an approximating fit,
+        Cazals and Pouget's), which averages the noise at p itself with
+        its neighbours'; the neighbours needed are the same (p is then a
+        data point too).
 
     Returns
     -------
@@ -110,8 +120,15 @@ def jet_curvature(V, F=None, *, rings=None, degree=3, normals=None, radius=None)
     MeshError
         For a `rings` that is not a positive integer, a `radius` that is
         not a positive finite number, both `rings` and `radius`, a `degree`
-        not in {2, 3, 4}, malformed `normals`, or an invalid mesh
-        (:func:`check_mesh`).
+        not in {2, 3, 4}, an `interpolate` that is not a bool, malformed
+        `normals`, or an invalid mesh (:func:`check_mesh`).
+
+    Notes
+    -----
+    On noisy meshes ``interpolate=False`` over a ball (``radius=``) is the
+    more accurate choice (the vertex's own noise no longer pins the fit;
+    ``tests/test_jet_curvature.py`` measures it on a noisy sphere); on
+    clean meshes both converge at the same order.
 
     See Also
     --------
@@ -135,11 +152,15 @@ def jet_curvature(V, F=None, *, rings=None, degree=3, normals=None, radius=None)
     >>> c = curvlib.jet_curvature(s.V, s.F, radius=0.3)     # a ball of radius 0.3 instead of rings
     >>> bool(np.allclose(c.H, 0.5, rtol=0.01))
     True
+    >>> c = curvlib.jet_curvature(s.V, s.F, radius=0.3, interpolate=False)   # with a constant term
+    >>> bool(np.allclose(c.H, 0.5, rtol=0.01))
+    True
     """
     rings, radius = check_rings_or_radius(rings, radius)
     if radius is None:
         rings = check_rings(rings)
     degree = _check_degree(degree)
+    interpolate = check_interpolate(interpolate)
     V, F = check_mesh(*_mesh_arg(V, F))
     n = len(V)
     if normals is not None:
@@ -163,7 +184,7 @@ def jet_curvature(V, F=None, *, rings=None, degree=3, normals=None, radius=None)
     starts, counts, indices = _layout(parts, n)
     has_normal = np.linalg.norm(N, axis=1) > 0.5
     candidates = np.flatnonzero((counts - 1 >= need) & has_normal)
-    (s11, s12, s22), valid = fit_all(V, starts, counts, indices, candidates, T1, T2, N, degree)
+    (s11, s12, s22), valid = fit_all(V, starts, counts, indices, candidates, T1, T2, N, degree, interpolate)
     # a second chance for the rest (too few points still, or a singular fit, e.g. near a
     # boundary of a regular grid, where a 2-ring lies on degree + 1 parallel lines): _MAX_EXTRA
     # rings more than the first attempt had
@@ -176,7 +197,7 @@ def jet_curvature(V, F=None, *, rings=None, degree=3, normals=None, radius=None)
             parts.append((retry[more], grow(again[more], step, _MAX_EXTRA)))
         starts, counts, indices = _layout(parts, n)
         cand = retry[counts[retry] - 1 >= need]
-        (r11, r12, r22), rvalid = fit_all(V, starts, counts, indices, cand, T1, T2, N, degree)
+        (r11, r12, r22), rvalid = fit_all(V, starts, counts, indices, cand, T1, T2, N, degree, interpolate)
         won = cand[rvalid[cand]]
         s11[won], s12[won], s22[won] = r11[won], r12[won], r22[won]
         valid[won] = True
@@ -190,7 +211,7 @@ def jet_curvature(V, F=None, *, rings=None, degree=3, normals=None, radius=None)
             cand = rest[counts[rest] - 1 >= layout(d)["n"] + 1]
             if not len(cand):
                 continue
-            (r11, r12, r22), rvalid = fit_all(V, starts, counts, indices, cand, T1, T2, N, d)
+            (r11, r12, r22), rvalid = fit_all(V, starts, counts, indices, cand, T1, T2, N, d, interpolate)
             won = cand[rvalid[cand]]
             s11[won], s12[won], s22[won] = r11[won], r12[won], r22[won]
             valid[won] = True

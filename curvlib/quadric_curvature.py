@@ -5,7 +5,7 @@ import numpy as np
 from ._neighbourhoods import ball_pattern, check_rings_or_radius
 from ._quadric_fit import angle_normals, face_sharing, fit_all, grow
 from ._tensor_frames import check_normals, check_rings, principal_from_tensor, result, tangent_frames
-from .check_mesh import check_mesh, _mesh_arg
+from .check_mesh import check_mesh, _mesh_arg, MeshError
 
 __all__ = ["quadric_curvature"]
 
@@ -13,7 +13,15 @@ _MIN_POINTS = 6     # neighbours needed (5 unknowns, one spare)
 _MAX_EXTRA = 3      # extra rings grown for vertices with too few neighbours
 
 
-def quadric_curvature(V, F=None, *, rings=None, normals=None, radius=None):
+def check_interpolate(interpolate):
+    """A validated `interpolate` flag (True or False, numpy bools too; else a MeshError naming it)."""
+    if not isinstance(interpolate, (bool, np.bool_)):
+        raise MeshError("interpolate must be True (the fit passes through the vertex) or False (least squares "
+                        f"with a constant term); got {interpolate!r}")
+    return bool(interpolate)
+
+
+def quadric_curvature(V, F=None, *, rings=None, normals=None, radius=None, interpolate=True):
     """Principal curvatures and directions from a quadric height-function fit.
 
     At every vertex p with unit normal n and an orthonormal tangent frame
@@ -29,7 +37,12 @@ def quadric_curvature(V, F=None, *, rings=None, normals=None, radius=None):
     (not libigl's approximate symmetrisation); that basis is the vertex
     frame rotated minimally onto the fitted normal, so the returned
     directions are exactly tangent to n. The linear terms let the fit
-    correct an inaccurate vertex normal.
+    correct an inaccurate vertex normal. With ``interpolate=False`` the
+    fit has a constant term f as well (``z = ... + f``, 6 unknowns, p one
+    of the data points): the quadric approximates the points instead of
+    passing through p, and the curvatures are those of the fitted graph at
+    ``p + f n``, the point above p (from the same first and second
+    derivatives d, e, 2a, b, 2c: f does not enter the formula).
 
     Pointwise, curvlib's convention (sphere positive), ``kmin <= kmax``;
     ``K = kmin kmax``, ``H = (kmin + kmax) / 2``. Flipping the faces flips
@@ -68,6 +81,12 @@ def quadric_curvature(V, F=None, *, rings=None, normals=None, radius=None):
         them: where two sheets come closer than `radius` the ball holds
         both, use `rings` there. A ball with fewer than 6 points besides p
         is grown by 3 rings of edges, as a ring neighbourhood is.
+    interpolate : bool, optional
+        True (default): the quadric passes through p (no constant term).
+        False: least squares with a constant term, so noise at p itself
+        is averaged with its neighbours' (an approximating fit, as Cazals
+        and Pouget's jets and PyMeshLab's quadric fitting are); the number
+        of neighbours needed is the same (p is then a data point too).
 
     Returns
     -------
@@ -79,8 +98,15 @@ def quadric_curvature(V, F=None, *, rings=None, normals=None, radius=None):
     ------
     MeshError
         For a `rings` that is not a positive integer, a `radius` that is
-        not a positive finite number, both `rings` and `radius`, or
-        malformed `normals`.
+        not a positive finite number, both `rings` and `radius`, an
+        `interpolate` that is not a bool, or malformed `normals`.
+
+    Notes
+    -----
+    On noisy meshes the vertex's own displacement biases a fit through
+    it; ``interpolate=False`` over a ball (``radius=``) is the more
+    accurate choice there (``tests/test_quadric_curvature.py`` measures it
+    on a noisy sphere). On clean meshes both converge at the same order.
 
     References
     ----------
@@ -97,10 +123,14 @@ def quadric_curvature(V, F=None, *, rings=None, normals=None, radius=None):
     >>> c = curvlib.quadric_curvature(s.V, s.F, radius=0.3)   # a ball of radius 0.3 instead of rings
     >>> bool(np.allclose(c.H, 0.5, rtol=0.01))
     True
+    >>> c = curvlib.quadric_curvature(s.V, s.F, radius=0.3, interpolate=False)   # with a constant term
+    >>> bool(np.allclose(c.H, 0.5, rtol=0.01))
+    True
     """
     rings, radius = check_rings_or_radius(rings, radius)
     if radius is None:
         rings = check_rings(rings)
+    interpolate = check_interpolate(interpolate)
     V, F = check_mesh(*_mesh_arg(V, F))
     n = len(V)
     N, h = angle_normals(V, F, normals is None)   # h: mean edge length (per face side)
@@ -123,6 +153,6 @@ def quadric_curvature(V, F=None, *, rings=None, normals=None, radius=None):
         counts[few] = np.diff(sub.indptr)
         indices = np.concatenate([indices, sub.indices.astype(np.intp)])
     candidates = np.flatnonzero((counts - 1 >= _MIN_POINTS) & (np.linalg.norm(N, axis=1) > 0.5))
-    (s11, s12, s22), valid = fit_all(V, starts, counts, indices, candidates, T1, T2, N, h)
+    (s11, s12, s22), valid = fit_all(V, starts, counts, indices, candidates, T1, T2, N, h, interpolate)
     kmin, kmax, dmin, dmax = principal_from_tensor(s11, s12, s22, T1, T2)
     return result(kmin, kmax, dmin, dmax, valid)
