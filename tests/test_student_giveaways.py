@@ -7,7 +7,9 @@ is handed to every exercise checker whose call it fits: ``fn(V, F)`` for the
 angle defect, mean curvature and Taubin checkers, ``fn(V, F, N)`` and
 ``fn(V, F, dt)`` for the face form and flow-step checkers (unless, on an
 icosahedron, it already fails to return the exercise's kind of result: an
-array of the right shape, or the pair for Taubin). Each one must fail, and must still fail after the one or two small repairs that turn a
+array of the right shape, or the pair for Taubin). A helper for one face (``f(P, Nv)`` with the corners
+and their normals, ``f(V, F, k)`` or ``f(V, F, N, k)`` for face k, returning a 2x2 form alone or first in
+a tuple) is also handed, looped over the faces, to the face form checker. Each one must fail, and must still fail after the one or two small repairs that turn a
 near miss into a solution (a sign, a factor 2, degrees to radians, 0 at the
 boundary, 2 pi minus the result, reversed faces, the time step, positions
 from a displacement). The controls run the same machinery on the full
@@ -223,10 +225,10 @@ def _shaped(fn, name, sample):
         return False
 
 
-def giveaways(found, sample):
+def giveaways(found, sample, checkers=ARITY):
     """[(label, checker, repair)] for every function that passes a checker as it is or after repairs."""
     hits = []
-    for (label, fn), (name, arity) in itertools.product(found, ARITY.items()):
+    for (label, fn), (name, arity) in itertools.product(found, checkers.items()):
         if not _fits(fn, arity):
             continue
         # a function that cannot return the exercise's kind of result on the icosahedron fails the
@@ -250,6 +252,43 @@ def giveaways(found, sample):
                 hits.append((label, name, " + ".join(r for r, _ in combo)))
                 break
     return hits
+
+
+# a helper for one face (the exercise's work for one triangle) gives the exercise away once looped over
+# the faces: the ways such a helper is called, by the arity it must take, and the call for face k
+PER_FACE = {
+    "corners and their normals": (2, lambda f, V, F, N, k: f(V[F[k]], N[F[k]])),
+    "mesh and face index": (3, lambda f, V, F, N, k: f(V, F, k)),
+    "mesh, normals and face index": (4, lambda f, V, F, N, k: f(V, F, N, k)),
+}
+
+
+def _face_matrix(out):
+    """The 2x2 form a per-face helper returns, alone or first in a tuple; ValueError otherwise."""
+    if isinstance(out, (tuple, list)) and len(out) > 0:
+        out = out[0]
+    out = np.asarray(out, dtype=float)
+    if out.shape != (2, 2):
+        raise ValueError(f"a per-face helper returned shape {out.shape}, not (2, 2)")
+    return out
+
+
+def _looped(fn, call):
+    def face_second_fundamental_form(V, F, N):
+        return np.stack([_face_matrix(call(fn, V, F, N, k)) for k in range(len(F))])
+    return face_second_fundamental_form
+
+
+def looped_over_faces(found):
+    """[(label, fn(V, F, N))]: every function that fits a per-face call, in a loop over the faces."""
+    return [(f"{label} looped over the faces ({style})", _looped(fn, call))
+            for label, fn in found for style, (arity, call) in PER_FACE.items() if _fits(fn, arity)]
+
+
+def all_giveaways(found, sample):
+    """giveaways() of the functions as they are, and of the per-face ones in a loop over the faces."""
+    face = "check_face_second_fundamental_form"
+    return giveaways(found, sample) + giveaways(looped_over_faces(found), sample, {face: ARITY[face]})
 
 
 def student_pages():
@@ -300,11 +339,32 @@ def test_a_flow_step_from_scratch_is_caught(sample):
                                                                 "as it is")]
 
 
+def test_a_face_form_for_one_triangle_is_caught_in_a_loop(sample):
+    src = ("import numpy as np\n"
+           "def one_face(P, Nv):\n"
+           "    nf = np.cross(P[1] - P[0], P[2] - P[0]); nf /= np.linalg.norm(nf)\n"
+           "    T = (P[2] - P[1]) / np.linalg.norm(P[2] - P[1]); B = np.cross(nf, T)\n"
+           "    e = np.array([P[2] - P[1], P[0] - P[2], P[1] - P[0]])\n"
+           "    dn = np.array([Nv[2] - Nv[1], Nv[0] - Nv[2], Nv[1] - Nv[0]])\n"
+           "    A = np.r_[np.c_[e @ T, e @ B, 0 * e[:, 0]], np.c_[0 * e[:, 0], e @ T, e @ B]]\n"
+           "    (a, b, c), *_ = np.linalg.lstsq(A, np.r_[dn @ T, dn @ B], rcond=None)\n"
+           "    return np.array([[a, b], [b, c]]), A\n"
+           "def by_index(V, F, N, k):\n"
+           "    return one_face(V[F[k]], N[F[k]])[0]\n")
+    found = functions([src], "control")
+    assert giveaways(found, sample) == []                  # as they are, neither fits a checker's call
+    assert sorted(all_giveaways(found, sample)) == [
+        ("control: def by_index looped over the faces (mesh, normals and face index)",
+         "check_face_second_fundamental_form", "as it is"),
+        ("control: def one_face looped over the faces (corners and their normals)",
+         "check_face_second_fundamental_form", "as it is")]
+
+
 # --- the student edition -----------------------------------------------------------------------
 
 @pytest.mark.parametrize("page", student_pages(), ids=lambda p: p.stem)
 def test_no_student_page_solves_an_exercise(page, sample):
-    hits = giveaways(_page_functions(page), sample)
+    hits = all_giveaways(_page_functions(page), sample)
     assert not hits, "functions on the student page that pass a checker:\n" + "\n".join(
         f"  {label} passes {name} ({repair})" for label, name, repair in hits)
 
@@ -312,6 +372,6 @@ def test_no_student_page_solves_an_exercise(page, sample):
 def test_no_docstring_example_of_the_exercises_solves_one(sample):
     found = _docstring_functions()
     assert len(found) >= 4   # the checkers' examples define or pass functions: the scan sees them
-    hits = giveaways(found, sample)
+    hits = all_giveaways(found, sample)
     assert not hits, "functions in curvlib.exercises docstrings that pass a checker:\n" + "\n".join(
         f"  {label} passes {name} ({repair})" for label, name, repair in hits)
