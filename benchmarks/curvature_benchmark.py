@@ -66,7 +66,11 @@ in the JSON, and the table in results.md), not assumed:
 Neighbourhoods of the same size. Where a peer fits over a metric ball,
 curvlib's fits run with ``radius=`` set to the same length on the same mesh
 (``radius=5h``, h the mean edge length, for libigl's ball; ``radius=10%
-bbox`` for PyMeshLab's), and the report sets them side by side.
+bbox`` for PyMeshLab's), and the report sets them side by side. On the
+noisy meshes the quadric and jet fits over each ball also run with
+``interpolate=False`` (least squares with a constant term, as
+PyMeshLab's fit, so the fitted surface need not pass through the noisy
+vertex).
 """
 
 import argparse
@@ -372,8 +376,10 @@ RADII = {"5h": "r_igl", "10% bbox": "r_pml"}
 
 # contenders measured on some variants only: a ball of a tenth of the bounding box averages noise away, and on
 # clean and jittered meshes only adds its O(r^2) bias (both PyMeshLab's fit and curvlib's over the same ball)
-ONLY_ON = {name: ("noise",) for name in ("PyMeshLab Scale Dependent Quadric Fitting", "curvlib quadric radius=10% bbox",
-                                          "curvlib jet radius=10% bbox", "curvlib jet degree=4 radius=10% bbox")}
+# (interpolate=False: the fits with a constant term, which do not pass through the noisy vertex, on the noisy meshes)
+APPROX = [f"curvlib {m} radius={which} interpolate=False" for which in ("5h", "10% bbox") for m in ("quadric", "jet")]
+ONLY_ON = {name: ("noise",) for name in ["PyMeshLab Scale Dependent Quadric Fitting", "curvlib quadric radius=10% bbox",
+                                          "curvlib jet radius=10% bbox", "curvlib jet degree=4 radius=10% bbox"] + APPROX}
 
 
 def curvlib_radius(method, which, **options):
@@ -801,10 +807,13 @@ def report(data, path):
 # the peers that fit over a neighbourhood of a given size, and curvlib's fits over the same one
 SAME_NEIGHBOURHOOD = {
     "libigl principal_curvature": ("5-ring", ["curvlib quadric rings=5"]),
-    IGL_BALL_NAME: ("ball of 5 mean edge lengths", ["curvlib quadric radius=5h", "curvlib jet radius=5h"]),
+    IGL_BALL_NAME: ("ball of 5 mean edge lengths", ["curvlib quadric radius=5h", "curvlib jet radius=5h",
+                                                    "curvlib quadric radius=5h interpolate=False",
+                                                    "curvlib jet radius=5h interpolate=False"]),
     "PyMeshLab Scale Dependent Quadric Fitting": (
         "ball of 10% of the bbox diagonal",
-        ["curvlib quadric radius=10% bbox", "curvlib jet radius=10% bbox", "curvlib jet degree=4 radius=10% bbox"]),
+        ["curvlib quadric radius=10% bbox", "curvlib jet radius=10% bbox", "curvlib jet degree=4 radius=10% bbox",
+         "curvlib quadric radius=10% bbox interpolate=False", "curvlib jet radius=10% bbox interpolate=False"]),
 }
 
 
@@ -908,6 +917,10 @@ def main():
         contenders[f"curvlib quadric radius={which}"] = curvlib_radius("quadric", which)
         contenders[f"curvlib jet radius={which}"] = curvlib_radius("jet", which)
     contenders["curvlib jet degree=4 radius=10% bbox"] = curvlib_radius("jet", "10% bbox", degree=4)
+    # the same balls, fitted with a constant term (the surface need not pass through the noisy vertex): noise only
+    for which in RADII:
+        for m in ("quadric", "jet"):
+            contenders[f"curvlib {m} radius={which} interpolate=False"] = curvlib_radius(m, which, interpolate=False)
     # the chapter's H and K divided by a third of the adjacent area (VTK's dual cell)
     contenders["curvlib cotan area=barycentric"] = curvlib_method("cotan", area="barycentric")
     contenders["curvlib dihedral area=barycentric"] = curvlib_method("dihedral", area="barycentric")
