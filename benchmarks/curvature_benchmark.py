@@ -975,7 +975,7 @@ def main():
                 if mine is not entry:
                     assert mine["faces"] == entry["faces"], f"{key}: other meshes than results.json's"
                     mine["methods"].update(entry["methods"])
-                    mine.setdefault("order", {}).update(entry["order"])
+                    mine.setdefault("order", {}).update(entry.get("order", {}))   # (none where ONLY_ON skips all)
             for c in only:
                 data["commits"]["rows"][c] = head
             rows = {data["commits"]["rows"].get(c) for c in data["contenders"]}
