@@ -40,12 +40,12 @@ def solution_lines():
 
 
 @pytest.fixture(scope="module")
-def student_build(built_book):
-    for what in ("book", "notebooks"):
-        proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "student_edition.py"), what], cwd=ROOT,
-                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-        assert proc.returncode == 0, proc.stdout[-5000:]
-    return ROOT / "_build" / "student" / "_build" / "html", ROOT / "_build" / "notebooks"
+def student_build(built_book, student_book):
+    # the student HTML comes from the session's one build (conftest.student_book); the notebooks from here
+    proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "student_edition.py"), "notebooks"], cwd=ROOT,
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    assert proc.returncode == 0, proc.stdout[-5000:]
+    return student_book, ROOT / "_build" / "notebooks"
 
 
 def _text_of_html(path):
