@@ -68,10 +68,12 @@ def _jet(degree=3):
 
 # --------------------------------------------------------------------------- degree 2 is the quadric fit
 
+@pytest.mark.parametrize("interpolate", [True, False])
 @pytest.mark.parametrize("rings", [1, 2, 3])
-def test_degree_2_is_quadric_curvature(rings):
+def test_degree_2_is_quadric_curvature(rings, interpolate):
     """The same fit (per-vertex instead of global scaling): equal to 1e-9 (measured ~1e-15) where the
-    quadric fit has a value, NaN only where it has none; closed, open, noisy and jittered meshes."""
+    quadric fit has a value, NaN only where it has none; closed, open, noisy and jittered meshes; with
+    and without the constant term (two kernels written apart)."""
     rng = np.random.default_rng(3)
     cap = curvlib.shapes.spherical_cap(2)
     meshes = [curvlib.shapes.icosphere(3, radius=2.0), curvlib.shapes.torus(1.0, 0.4, 32, 16), cap,
@@ -79,8 +81,8 @@ def test_degree_2_is_quadric_curvature(rings):
     meshes = [(m.V, m.F) for m in meshes] + [(cap.V + 0.01 * rng.standard_normal(cap.V.shape), cap.F)]
     compared = 0
     for V, F in meshes:
-        q = curvlib.quadric_curvature(V, F, rings=rings)
-        j = curvlib.jet_curvature(V, F, rings=rings, degree=2)
+        q = curvlib.quadric_curvature(V, F, rings=rings, interpolate=interpolate)
+        j = curvlib.jet_curvature(V, F, rings=rings, degree=2, interpolate=interpolate)
         ok = np.isfinite(q.kmin)
         assert not np.isnan(j.kmin[ok]).any()
         for a, b in zip(q[:4], j[:4]):
@@ -337,22 +339,30 @@ def test_errors():
                                                 "rings, degree, normals"):
         curvlib.curvature(s.V, s.F, "jet", area="mixed")
     assert np.isfinite(curvlib.jet_curvature(s.V, s.F, degree=np.int64(4)).kmin).all()
+    for bad in (0, 1, "no", None, np.array([False])):
+        with pytest.raises(curvlib.MeshError, match="interpolate must be True .* or False"):
+            curvlib.jet_curvature(s.V, s.F, interpolate=bad)
+    with pytest.raises(curvlib.MeshError, match="interpolate must be True"):
+        curvlib.curvature(s.V, s.F, "jet", interpolate="false")
+    assert np.isfinite(curvlib.jet_curvature(s.V, s.F, interpolate=np.False_).kmin).all()
 
 
-def test_blocking_and_threads_do_not_change_the_values(monkeypatch):
+@pytest.mark.parametrize("interpolate", [True, False])
+def test_blocking_and_threads_do_not_change_the_values(monkeypatch, interpolate):
     """Tiny blocks (mixed neighbourhood sizes padded in one block), tiny solve blocks and the
-    two-thread path give the same values as one thread with the default blocks."""
+    two-thread path give the same values as one thread with the default blocks (with the constant
+    term too: the padding must not count as points)."""
     from curvlib import _jet_fit
 
     rng = np.random.default_rng(2)
     m = _mesh("catenoid", 24, 0.2)
     V, F = m.V, m.F[rng.permutation(len(m.F))]
-    want = curvlib.jet_curvature(V, F, degree=3)
+    want = curvlib.jet_curvature(V, F, degree=3, interpolate=interpolate)
     monkeypatch.setattr(_jet_fit, "_THREADED", 64)
     monkeypatch.setattr(_jet_fit, "_BLOCK_PAIRS", 200)
     monkeypatch.setattr(_jet_fit, "_MIN_BLOCK", 3)
     monkeypatch.setattr(_jet_fit, "_FIT_BLOCK", 7)
-    got = curvlib.jet_curvature(V, F, degree=3)
+    got = curvlib.jet_curvature(V, F, degree=3, interpolate=interpolate)
     for a, b in zip(want, got):
         np.testing.assert_allclose(b, a, rtol=1e-12, atol=1e-12)
 
@@ -413,3 +423,63 @@ def test_too_small_for_a_cubic_means_a_quadric_not_nan():
         assert np.isfinite(c.kmin).all() and np.isfinite(q.kmin[small]).all()
         np.testing.assert_allclose(c.kmin[small], q.kmin[small], rtol=1e-9, atol=1e-12)
         np.testing.assert_allclose(c.kmax[small], q.kmax[small], rtol=1e-9, atol=1e-12)
+
+
+# --------------------------------------------------------------------------- interpolate=False (constant term)
+
+def test_constant_term_sphere_convergence():
+    """interpolate=False on icospheres of radius 2 (levels 2-4, max error): the default's orders, degree 3
+    second order (error ratios measured 4.23, 3.77; the default's 4.20, 3.93), degree 4 fourth order
+    (16.1, 14.0; the default's 16.9, 14.8)."""
+    ratios = {3: [], 4: []}
+    for d in ratios:
+        e = []
+        for level in (2, 3, 4):
+            s = curvlib.shapes.icosphere(level, radius=2.0)
+            c = curvlib.jet_curvature(s.V, s.F, degree=d, interpolate=False)
+            e.append(max(np.abs(c.kmin - 0.5).max(), np.abs(c.kmax - 0.5).max()))
+            check_frames(c, curvlib.vertex_normals(s.V, s.F, "angle"))
+        ratios[d] = [e[0] / e[1], e[1] / e[2]]
+    assert min(ratios[3]) > 3.5 and min(ratios[4]) > 12, ratios
+
+
+@pytest.mark.parametrize("name", ["hyperbolic_paraboloid", "monkey_saddle"])
+def test_constant_term_order_on_clean_meshes(name):
+    """Degree 3, rings 2, resolutions 16-64 of the clean benchmark meshes: the order with a constant term
+    is at least the default's (measured 2.21 vs 2.22 on the hyperbolic paraboloid, 2.04 vs 1.96 on the
+    monkey saddle; 0.1 of slack for the first)."""
+    p0, _ = _study(name, 0.0, _jet(3))
+    p, es = _study(name, 0.0, lambda V, F: curvlib.jet_curvature(V, F, interpolate=False))
+    assert p > p0 - 0.1 and p > 1.9, (p, p0, es)
+
+
+def test_constant_term_is_more_accurate_on_a_noisy_sphere():
+    """Icosphere(4) of radius 2 with normal noise of 0.05 mean edge lengths (the benchmark's), balls of 5h
+    and of 0.4 (~2.6h): the RMS error of kmin, kmax with the constant term is 0.51 and 0.62 of the default's
+    (measured, seeds 1-3: 0.51-0.52 and 0.61-0.62); asserted < 0.65 and < 0.75."""
+    s = curvlib.shapes.icosphere(4, radius=2.0)
+    h = curvlib.edge_lengths(s.V, s.F).mean()
+    V = s.V + (0.05 * h * np.random.default_rng(1).standard_normal(len(s.V)))[:, None] * (s.V / 2.0)
+    for radius, bound in ((5 * h, 0.65), (0.4, 0.75)):
+        e = []
+        for interpolate in (True, False):
+            c = curvlib.curvature(V, s.F, "jet", radius=radius, interpolate=interpolate)
+            e.append(np.sqrt(np.mean(np.r_[c.kmin - 0.5, c.kmax - 0.5] ** 2)))
+        assert e[1] < bound * e[0], (radius, e)
+
+
+def test_constant_term_on_the_command_line(tmp_path):
+    """--no-interpolate reaches jet_curvature; --interpolate is the default's result."""
+    from curvlib import __main__ as cli
+
+    s = curvlib.shapes.icosphere(3, radius=2.0)
+    path = tmp_path / "sphere.ply"
+    curvlib.write_mesh(path, s.V + 0.003 * np.random.default_rng(0).standard_normal(s.V.shape), s.F)
+    V, F = curvlib.read_mesh(path)
+    for flag, interpolate in (("--no-interpolate", False), ("--interpolate", True)):
+        out = tmp_path / f"out{flag}.npz"
+        assert cli.main([str(path), "--method", "jet", "--radius", "0.5", flag, "-o", str(out)]) == 0
+        want = curvlib.jet_curvature(V, F, radius=0.5, interpolate=interpolate)
+        np.testing.assert_allclose(np.load(out)["kmax"], want.kmax, rtol=1e-12)
+    other = curvlib.jet_curvature(V, F, radius=0.5)
+    assert np.abs(np.load(tmp_path / "out--no-interpolate.npz")["kmax"] - other.kmax).max() > 1e-6

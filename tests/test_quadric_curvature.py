@@ -63,10 +63,20 @@ def test_errors():
     for bad in (0, 1.5, True):
         with pytest.raises(curvlib.MeshError, match="rings must be a positive integer"):
             curvlib.quadric_curvature(s.V, s.F, rings=bad)
+    for bad in (0, 1, "no", None, np.array([False])):
+        with pytest.raises(curvlib.MeshError, match="interpolate must be True .* or False"):
+            curvlib.quadric_curvature(s.V, s.F, interpolate=bad)
+    with pytest.raises(curvlib.MeshError, match="interpolate must be True"):
+        curvlib.curvature(s.V, s.F, "quadric", interpolate=0)
+    with pytest.raises(curvlib.MeshError, match="does not take option.s. interpolate"):
+        curvlib.curvature(s.V, s.F, "rusinkiewicz", interpolate=False)
 
 
-def _reference_quadric(V, F, rings, N):
-    """Straightforward per-vertex quadric fit (loops; small meshes only): the specification."""
+def _reference_quadric(V, F, rings, N, constant=False):
+    """Straightforward per-vertex quadric fit (loops; small meshes only): the specification.
+
+    With `constant`, the design has a column of ones (z = ... + f) and the vertex itself is a data point.
+    """
     n = len(V)
     nbrs = [set() for _ in range(n)]
     for f in F:
@@ -90,14 +100,14 @@ def _reference_quadric(V, F, rings, N):
             continue
         q = (V[sorted(R)] - V[i]) / h
         x, y, z = q @ T1[i], q @ T2[i], q @ N[i]
-        Phi = np.c_[x * x, x * y, y * y, x, y]
+        Phi = np.c_[x * x, x * y, y * y, x, y] if not constant else np.c_[x * x, x * y, y * y, x, y, np.ones_like(x)]
         M = Phi.T @ Phi
         dg = np.sqrt(np.diag(M))
         dg[dg == 0] = 1.0
         lam = np.linalg.eigvalsh(M / np.outer(dg, dg))
         if not lam[0] > 1e-10 * lam[-1]:
             continue
-        a, b, c, d, e = np.linalg.lstsq(Phi, z, rcond=None)[0]
+        a, b, c, d, e = np.linalg.lstsq(Phi, z, rcond=None)[0][:5]
         # shape operator I^-1 II of the graph, in the (t1, t2) parameter basis, as a 3D tangent map
         W = np.sqrt(1 + d * d + e * e)
         I = np.array([[1 + d * d, d * e], [d * e, 1 + e * e]])
@@ -120,16 +130,17 @@ def _reference_quadric(V, F, rings, N):
     return out, dirs
 
 
+@pytest.mark.parametrize("interpolate", [True, False])
 @pytest.mark.parametrize("rings", [1, 2, 3])
-def test_agrees_with_a_per_vertex_reference(rings):
+def test_agrees_with_a_per_vertex_reference(rings, interpolate):
     # an irregular, noisy, open mesh with a few tiny neighbourhoods (grid corners at rings=1)
     rng = np.random.default_rng(3)
     m = curvlib.shapes.spherical_cap(2)
     V = m.V + 0.01 * rng.standard_normal(m.V.shape)
     F = m.F
     N = curvlib.vertex_normals(V, F, "angle")
-    c = curvlib.quadric_curvature(V, F, rings=rings)
-    ref, dirs = _reference_quadric(V, F, rings, N)
+    c = curvlib.quadric_curvature(V, F, rings=rings, interpolate=interpolate)
+    ref, dirs = _reference_quadric(V, F, rings, N, constant=not interpolate)
     assert np.array_equal(np.isnan(c.kmin), np.isnan(ref[:, 0]))
     ok = ~np.isnan(ref[:, 0])
     np.testing.assert_allclose(c.kmin[ok], ref[ok, 0], rtol=1e-9, atol=1e-9)
@@ -208,3 +219,63 @@ def test_high_valence_vertex():
     ref, _ = _reference_quadric(V, F, 1, curvlib.vertex_normals(V, F, "angle"))
     np.testing.assert_allclose(c.kmin, ref[:, 0], rtol=1e-9, atol=1e-9)
     np.testing.assert_allclose(c.kmax, ref[:, 1], rtol=1e-9, atol=1e-9)
+
+
+# --------------------------------------------------------------------------- interpolate=False (constant term)
+
+def test_constant_term_on_a_quadric_graph_with_a_lifted_vertex():
+    """z = 0.3 x^2 - 0.2 y^2 is in both fitted families: both exact at the origin. With the origin's
+    vertex lifted by 0.05 off the graph, the fit through it is pulled (max error of kmin, kmax there
+    measured 0.55), the fit with a constant term much less (0.12: the vertex is one of its 25 points);
+    asserted < 0.3 of it."""
+    x, y = np.meshgrid(np.linspace(-1, 1, 9), np.linspace(-1, 1, 9), indexing="ij")
+    V = np.c_[x.ravel(), y.ravel(), (0.3 * x * x - 0.2 * y * y).ravel()]
+    F = curvlib.shapes.grid_faces(9, 9, periodic_u=False, periodic_v=False)
+    N = np.zeros_like(V)
+    N[:, 2] = 1.0
+    o = 40   # the origin
+    c = curvlib.quadric_curvature(V, F, normals=N, interpolate=False)
+    np.testing.assert_allclose([c.kmin[o], c.kmax[o]], [-0.6, 0.4], atol=1e-12)
+    np.testing.assert_allclose(np.abs(c.dmax[o]), [0, 1, 0], atol=1e-12)
+    V[o, 2] += 0.05
+    err = []
+    for interpolate in (True, False):
+        c = curvlib.quadric_curvature(V, F, normals=N, interpolate=interpolate)
+        err.append(max(abs(c.kmin[o] + 0.6), abs(c.kmax[o] - 0.4)))
+    assert err[1] < 0.3 * err[0], err
+
+
+@pytest.mark.parametrize("name", ["torus", "paraboloid"])
+def test_constant_term_second_order_convergence(name):
+    """On clean meshes the fit with a constant term keeps the default's order (measured 2.16 vs 2.10 on the
+    torus, 1.97 vs 1.96 on the paraboloid; 0.1 of slack)."""
+    p0, _ = measured_order(curvlib.quadric_curvature, name)
+    p, errors = measured_order(lambda V, F: curvlib.quadric_curvature(V, F, interpolate=False), name)
+    assert p > p0 - 0.1 and p > 1.7, (p, p0, errors)
+
+
+def test_constant_term_sphere_convergence():
+    """Icospheres of radius 2, levels 2-4, max error: error ratios 4.19, 3.80 with the constant term
+    (the default's 4.20, 3.92), asserted > 3.3 as the default's test."""
+    errors = []
+    for level in (2, 3, 4):
+        s = curvlib.shapes.icosphere(level, radius=2.0)
+        c = curvlib.quadric_curvature(s.V, s.F, interpolate=False)
+        errors.append(max(np.abs(c.kmin - 0.5).max(), np.abs(c.kmax - 0.5).max()))
+        check_frames(c, curvlib.vertex_normals(s.V, s.F, "angle"))
+    assert errors[0] / errors[1] > 3.3 and errors[1] / errors[2] > 3.3, errors
+
+
+def test_constant_term_is_more_accurate_on_a_noisy_sphere():
+    """Icosphere(4) of radius 2 with normal noise of 0.05 mean edge lengths (the benchmark's), balls of 5h
+    and of 0.4 (~2.6h): the RMS error of kmin, kmax with the constant term is 0.50 and 0.61 of the
+    default's (measured, seeds 1-3: 0.50-0.52 and 0.60-0.61); asserted < 0.65 and < 0.75."""
+    s = curvlib.shapes.icosphere(4, radius=2.0)
+    h = curvlib.edge_lengths(s.V, s.F).mean()
+    V = s.V + (0.05 * h * np.random.default_rng(1).standard_normal(len(s.V)))[:, None] * (s.V / 2.0)
+    for radius, bound in ((5 * h, 0.65), (0.4, 0.75)):
+        e = []
+        for interpolate in (True, False):
+            c = curvlib.curvature(V, s.F, "quadric", radius=radius, interpolate=interpolate)
+            e.append(np.sqrt(np.mean(np.r_[c.kmin - 0.5, c.kmax - 0.5] ** 2)))
+        assert e[1] < bound * e[0], (radius, e)
