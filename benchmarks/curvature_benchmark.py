@@ -652,7 +652,9 @@ def report(data, path):
     if few:
         w(f"Measured on the {', '.join(sorted({v for c in few for v in ONLY_ON[c]}))} meshes only (\"—\" elsewhere): "
           f"{', '.join(few)}; a ball of a tenth of the bounding box averages noise away and on clean or jittered "
-          "meshes only adds the bias of its size.\n")
+          "meshes only adds the bias of its size, and the fits with a constant term (`interpolate=False`) are the "
+          "option for noisy meshes (on clean ones they converge at the default's order, "
+          "`tests/test_quadric_curvature.py`).\n")
     keys = list(acc)
     surf = sorted({k.split("/")[0] for k in keys}, key=lambda s: keys.index(f"{s}/clean"))
     for vname in VARIANTS:
@@ -776,7 +778,8 @@ def report(data, path):
       "osculating jets converge faster than every one-ring formula: the quartic jet (`jet degree=4`) has the "
       "smallest kmin/kmax error on every clean and jittered surface here but the sphere (where Rusinkiewicz's "
       "fit and the corrected measures are exact to rounding), and the cubic jet, like the quadric, keeps "
-      "converging on jittered meshes. With noise, the larger neighbourhood wins: "
+      "converging on jittered meshes. With noise (the fits over a ball with `interpolate=False` are not "
+      "pinned to the noisy vertex): "
       f"{_noise_winners(acc, keys, ours)}.\n")
     # the long per-surface tables come last, so that a page can include everything above them
     w("## Details per surface and variant (finest resolution; near-bnd = within 2 rings of the boundary)\n")
