@@ -105,6 +105,60 @@ def test_glued_values_fill_the_prose(book, tmp_path):
     assert "The radius is 0.45 and `missing` (computed in the notebook)." in text
 
 
+MYST_HEADER = ("---\njupytext:\n  text_representation:\n    extension: .md\n    format_name: myst\n"
+               "kernelspec:\n  display_name: Python 3\n  language: python\n  name: python3\n---\n")
+
+
+def test_glued_math_becomes_a_formula_or_a_note(book, tmp_path):
+    """{glue:math} shows the formula the book computed (its text/latex), and without one a note, never an empty $$ $$."""
+    page = tmp_path / "book" / "formula.md"
+    page.parent.mkdir()
+    page.write_text(MYST_HEADER + "# T\n\n```{glue:math} series\n```\n\nAfter.\n")
+    glue = tmp_path / "_build" / "jupyter_execute" / "book" / "formula.glue.json"
+    glue.parent.mkdir(parents=True)
+    glue.write_text(json.dumps({"series": {
+        "output_type": "display_data", "metadata": {"scrapbook": {"name": "series"}},
+        "data": {"text/plain": "<IPython.core.display.Math object>", "text/latex": "$\\displaystyle C(r) = 2 \\pi r$"}}}))
+    with_value = "\n".join(_markdown(curvlib_notebook.page_to_notebook(
+        page, book, executed=curvlib_notebook.executed_copy(page, [tmp_path / "_build"]))))
+    assert "$$\n\\displaystyle C(r) = 2 \\pi r\n$$" in with_value
+    without = "\n".join(_markdown(curvlib_notebook.page_to_notebook(page, book)))
+    assert "`series`" in without and not re.search(r"\$\$\s*\$\$", without), without
+
+
+def test_glue_in_a_notebook_shows_plain_outputs(book, tmp_path):
+    """myst_nb is installed here, as with `make lab`: its glue() would write a papermill record that
+    JupyterLab shows as "No renderer could be found". The notebook's glue shows the value or nothing."""
+    page = tmp_path / "book" / "glued.md"
+    page.parent.mkdir()
+    page.write_text(MYST_HEADER + "# T\n\n```{code-cell} ipython3\nfrom myst_nb import glue\n"
+                    "glue('hidden', 0.25, display=False)\nglue('shown', 'seventeen')\n```\n")
+    nb = curvlib_notebook.page_to_notebook(page, book)
+    cell = nb.cells[-1]
+    assert "from myst_nb import glue" not in cell.source and "glue('hidden', 0.25, display=False)" in cell.source
+    path = tmp_path / "glued.ipynb"
+    curvlib_notebook.write_notebook(nb, path)
+    outputs = _execute(path).cells[-1].outputs
+    assert [sorted(o.get("data", {})) for o in outputs] == [["text/plain"]], outputs   # the shown one only
+    assert outputs[0]["data"]["text/plain"] == "'seventeen'"
+
+
+def test_shell_examples_stay_markdown(book, tmp_path):
+    """A plain Markdown page (not executed by the book) shows its ```bash fence as an example: in the notebook
+    it stays a fenced block in Markdown, not a %%bash cell that "Run all" would run; Python stays runnable."""
+    page = tmp_path / "book" / "plain.md"
+    page.parent.mkdir()
+    page.write_text("# T\n\n## Running it\n\n```bash\nmake book\n```\n\n```python\nx = 1\n```\n\n"
+                    "```sh\nls\n```\n")
+    nb = curvlib_notebook.page_to_notebook(page, book)
+    code = [c.source for c in nb.cells[2:] if c.cell_type == "code"]
+    assert code == ["x = 1"], code
+    text = "\n".join(c.source for c in nb.cells if c.cell_type == "markdown")
+    assert "## Running it\n\n```bash\nmake book\n```" in text and "```sh\nls\n```" in text, text
+    intro = curvlib_notebook.page_to_notebook(ROOT / "book" / "intro.md", book)
+    assert not [c.source for c in intro.cells if c.cell_type == "code" and c.source.startswith("%%")]
+
+
 def test_exercise_stubs_become_editable_cells_with_check_cells(book):
     source = (ROOT / "book" / "exercises.md").read_text()
     stubbed = re.findall(r"^stub\(stubs\.(\w+)\)\s*$", source, re.M)

@@ -42,15 +42,21 @@ ADMONITIONS = {"note", "warning", "tip", "important", "caution", "attention", "d
                "seealso", "admonition", "dropdown", "margin", "sidebar", "epigraph", "topic", "card", "tab-item"}
 STUB_CELL = re.compile(r"^\s*stub\(\s*stubs\.(?P<name>\w+)\s*\)\s*$")
 NAMED = re.compile(r"^(?P<text>.*?)\s*<(?P<target>[^<>]+)>\s*$", re.S)
-GLUE_SHIM = '''import sys, types
+GLUE_SHIM = '''# glue(): the book's myst_nb.glue puts a value into the page's text; here it shows the value
+# (display=True) or nothing. (myst_nb's own glue writes a record JupyterLab cannot show.)
+import sys, types
+def glue(name, variable, display=True):
+    if display:
+        from IPython.display import display as show
+        show(variable)
 try:
-    import myst_nb  # noqa: F401  (the book's build; elsewhere a stand-in that displays the value)
+    import myst_nb
 except ImportError:
-    def _glue(name, variable, display=True):
-        if display:
-            from IPython.display import display as show
-            show(variable)
-    sys.modules["myst_nb"] = types.SimpleNamespace(glue=_glue)'''
+    myst_nb = sys.modules["myst_nb"] = types.ModuleType("myst_nb")
+myst_nb.glue = glue'''
+GLUE_IMPORT = re.compile(r"^(?P<indent>[ \t]*)from myst_nb import glue[ \t]*$", re.M)
+PYTHON = {"python", "python3", "ipython", "ipython3", "py"}
+CELL_MAGIC = re.compile(r"\A%%(?P<lang>[\w+-]+)[ \t]*\n?")
 
 
 # --------------------------------------------------------------------------- the whole book
@@ -160,7 +166,19 @@ def page_to_notebook(path, book, *, repository_url=None, executed=None):
     glued = _glued_values(executed) if executed is not None else {}
     converter = _Converter(book, path, glued)
     cells = [_macros_cell(book), _setup_cell(repository_url)]
+    text_format = source.metadata.get("jupytext", {}).get("text_representation", {}).get("format_name")
+    main_language = source.metadata.get("jupytext", {}).get("main_language", "python")
     for cell in source.cells:
+        if cell.cell_type == "code" and text_format != "myst":
+            # a page the book does not execute (plain Markdown): jupytext made its fences code cells, but
+            # they are examples. Python ones stay runnable; others (```bash: `make book`) stay fenced Markdown
+            fence = _example_fence(cell.source, main_language)
+            if fence and cells[-1].cell_type == "markdown" and "curvlib-macros" not in cells[-1].metadata.get("tags", []):
+                cells[-1].source += "\n\n" + fence   # with the text it follows, as on the page
+                continue
+            if fence:
+                cells.append(nbformat.v4.new_markdown_cell(fence))
+                continue
         if cell.cell_type == "markdown":
             text = converter.markdown(cell.source)
             for part in text.split(SPLIT):
@@ -172,7 +190,8 @@ def page_to_notebook(path, book, *, repository_url=None, executed=None):
             if m:
                 cells += _exercise_cells(m.group("name"))
                 continue
-            new = nbformat.v4.new_code_cell(cell.source)
+            new = nbformat.v4.new_code_cell(GLUE_IMPORT.sub(
+                r"\g<indent># glue(): defined by the setup cell at the top (shows the value, or nothing)", cell.source))
             tags = cell.metadata.get("tags")
             if tags:
                 new.metadata["tags"] = list(tags)
@@ -185,6 +204,22 @@ def page_to_notebook(path, book, *, repository_url=None, executed=None):
     for i, cell in enumerate(nb.cells):  # stable ids (nbformat 4.5)
         cell["id"] = f"{path.stem[:40]}-{i}"
     return nb
+
+
+def _example_fence(code, main_language):
+    """The Markdown code block of a non-Python example jupytext read as a code cell, or None for Python."""
+    import jupytext.languages
+
+    languages = getattr(jupytext.languages, "_JUPYTER_LANGUAGES_LOWER_AND_UPPER", {"bash", "sh", "R", "html"})
+    magic = CELL_MAGIC.match(code)
+    if magic and magic.group("lang") in languages:  # jupytext's mark of a fence in another language
+        lang, body = magic.group("lang"), code[magic.end():]
+    else:  # no mark (or %%time and the like): the page's main language
+        lang, body = main_language, code
+    if lang.lower() in PYTHON:
+        return None
+    ticks = "`" * max(3, 1 + max((len(t) for t in re.findall(r"`+", body)), default=0))
+    return f"{ticks}{lang}\n{body.rstrip()}\n{ticks}"
 
 
 def _macros_cell(book):
@@ -248,15 +283,15 @@ def _exercise_cells(name):
 
 
 def _glued_values(nb):
-    """{key: text} of the glued outputs of an executed notebook (myst-nb's "scrapbook" metadata)."""
+    """{key: {mimetype: text}} of the glued outputs of an executed notebook (myst-nb's "scrapbook" metadata)."""
     values = {}
     for cell in nb.get("cells", []):
         for out in cell.get("outputs", []):
             key = out.get("metadata", {}).get("scrapbook", {}).get("name")
-            data = {mime.removeprefix("application/papermill.record/"): v for mime, v in out.get("data", {}).items()}
-            if key and "text/plain" in data:
-                text = data["text/plain"]
-                values[key] = "".join(text) if isinstance(text, list) else text
+            data = {mime.removeprefix("application/papermill.record/"): "".join(v) if isinstance(v, list) else v
+                    for mime, v in out.get("data", {}).items() if isinstance(v, (str, list))}
+            if key and data:
+                values[key] = data
     return values
 
 
@@ -330,6 +365,8 @@ class _Converter:
         return lines[k:], options
 
     def _directive(self, name, arg, options, body):
+        if name.split(":")[0] == "glue":  # before the kind: {glue:math} is no {math}, {glue:figure} no {figure}
+            return self._glue_block(name, arg.strip())
         kind = name.split(":")[-1]
         label = options.get("label") or options.get("name")
         anchor = [f'<a id="{label}"></a>'] if label else []
@@ -360,12 +397,6 @@ class _Converter:
             return [f"- {self.book.cites[k][0]} ({self.book.cites[k][1]})" for k in keys]
         if kind == "raw":
             return body if arg.strip() == "html" else []
-        if kind.startswith("glue"):
-            key = arg.strip()
-            if key in self.glued:
-                value = self.glued[key].strip().strip("'")
-                return ["$$", value.strip("$"), "$$"] if kind == "math" or name.endswith("math") else [value]
-            return [f"*(shown by the code cell above: `{key}`)*"]
         if kind in ("definition", "proposition", "theorem", "lemma", "corollary", "proof", "remark", "example",
                     "algorithm", "conjecture", "axiom", "criterion", "observation", "property", "assumption"):
             title = self._inline(_directive_title(kind, arg))
@@ -379,6 +410,17 @@ class _Converter:
         else:
             title = self._inline(arg.strip()) if arg.strip() else ""
         return anchor + _quote(([f"**{title}**", ""] if title else []) + inner)
+
+    def _glue_block(self, name, key):
+        """{glue}, {glue:math}, {glue:figure}: the value the book computed, or a plain note where it is missing."""
+        data = self.glued.get(key, {})
+        latex = data.get("text/latex", "").strip()
+        if name == "glue:math" and latex:
+            return ["$$", re.sub(r"^\$+|\$+$", "", latex).strip(), "$$"]
+        if name != "glue:figure" and data.get("text/plain") and not data["text/plain"].startswith("<"):
+            return [_unquote(data["text/plain"].strip())]
+        what = {"glue:math": "a formula", "glue:figure": "a figure"}.get(name, "a value")
+        return [f"*(In the book, {what} computed by the code above (`{key}`) is shown here.)*"]
 
     def _include(self, arg, options):
         target = (self.path.parent / arg.strip()).resolve()
@@ -446,10 +488,8 @@ class _Converter:
             return "(" + "; ".join(f"{w} {y}".strip() for w, y in found) + ")"
         if name.startswith("glue"):
             key, _, fmt = target.partition(":")
-            if key in self.glued:
-                value = self.glued[key].strip()
-                if len(value) >= 2 and value[0] == value[-1] and value[0] in "'\"":
-                    value = value[1:-1]
+            if "text/plain" in self.glued.get(key, {}):
+                value = _unquote(self.glued[key]["text/plain"].strip())
                 if fmt:
                     try:
                         value = format(float(value), fmt)
@@ -467,6 +507,13 @@ class _Converter:
         if name == "download":
             return f"[{text or target}]({target})"
         return text or target
+
+
+def _unquote(value):
+    """The text of a glued string's repr ('0.45' -> 0.45); anything else as it is."""
+    if len(value) >= 2 and value[0] == value[-1] and value[0] in "'\"":
+        return value[1:-1]
+    return value
 
 
 def _quote(lines):

@@ -349,14 +349,10 @@ def student_root(tmp_path_factory):
 
 
 STUDENT_PAGES = sorted(p.stem for p in (ROOT / "book").glob("*.md") if p.stem != "instructors")
-OPEN = {"intro": "open: the page's ```bash example (make book / make test) becomes a %%bash code cell, so "
-                 "'Run all' runs make in the student's folder and fails (book/_ext/curvlib_notebook.py); strict: "
-                 "passes once shell examples stay Markdown, then drop this"}
 
 
 @pytest.mark.slow  # every page again in a kernel, as long as executing the book: 12.5 min in all at load ~8
-@pytest.mark.parametrize("page", [pytest.param(p, marks=pytest.mark.xfail(strict=True, reason=OPEN[p])) if p in OPEN
-                                  else p for p in STUDENT_PAGES])
+@pytest.mark.parametrize("page", STUDENT_PAGES)
 def test_every_student_notebook_runs_copied_out(student_root, plain, tmp_path, page):
     """Copied into an empty folder, run top to bottom in a fresh kernel: no error, nothing on stderr, the
     check cells say "not implemented yet", every 3D view is embedded and shows in nbconvert's HTML."""
@@ -394,9 +390,6 @@ def _papermill_only(output):
     return output.get("output_type") in ("display_data", "execute_result") and not set(output.get("data", {})) & LAB_MIMETYPES
 
 
-@pytest.mark.xfail(strict=True, reason="open: where myst_nb is installed (make lab, this environment) the setup "
-                   "cell keeps the real glue(), whose output is a papermill record JupyterLab cannot render "
-                   "(book/_ext/curvlib_notebook.py GLUE_SHIM); strict: passes once that is fixed, then drop this")
 def test_glued_values_show_in_jupyterlab(tmp_path):
     """A notebook's setup cell, then a glue() call as the pages make it: every output is one JupyterLab can show."""
     import sys
