@@ -6,6 +6,7 @@ the programming exercises as editable stubs followed by check cells; student
 notebooks copied into an empty folder run top to bottom in a fresh kernel.
 """
 
+import asyncio
 import importlib.util
 import json
 import os
@@ -13,6 +14,7 @@ import pathlib
 import re
 import subprocess
 import sys
+from concurrent.futures import ThreadPoolExecutor
 
 import pytest
 import yaml
@@ -209,14 +211,20 @@ def _execute(nb_path):
     env = {k: v for k, v in os.environ.items() if not k.startswith("CURVLIB_")}
     client = nbclient.NotebookClient(nb, timeout=300, kernel_name="python3",
                                      resources={"metadata": {"path": str(nb_path.parent)}})
-    old = dict(os.environ)
-    os.environ.clear()
-    os.environ.update(env)  # the kernel inherits it: no book-build marker, no views folder
-    try:
-        client.execute()
-    finally:
-        os.environ.clear()
-        os.environ.update(old)
+    # env: the kernel's environment (no book-build marker, no views folder), given to the kernel rather than
+    # set here. The run gets a thread and an event loop of its own, closed afterwards: it works beside a
+    # running loop (Playwright's, in the same session) and several notebooks can run side by side.
+
+    def run():
+        loop = asyncio.new_event_loop()
+        try:
+            loop.run_until_complete(client.async_execute(env=env))
+        finally:
+            loop.run_until_complete(loop.shutdown_asyncgens())
+            loop.close()
+
+    with ThreadPoolExecutor(max_workers=1) as pool:
+        pool.submit(run).result()
     return nb
 
 

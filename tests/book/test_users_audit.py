@@ -351,17 +351,39 @@ def student_root(tmp_path_factory):
 STUDENT_PAGES = sorted(p.stem for p in (ROOT / "book").glob("*.md") if p.stem != "instructors")
 
 
+@pytest.fixture(scope="module")
+def student_runs(request, student_root, tmp_path_factory):
+    """Every selected student notebook, each copied into an empty folder of its own and executed in a fresh
+    kernel, two kernels at a time (the machine has two cores): {page: (path, executed notebook or exception)}."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    from tests.test_notebooks import _copy_out, _execute
+
+    def run(page):
+        path = _copy_out(student_root, tmp_path_factory.mktemp(page), page)
+        try:
+            return page, (path, _execute(path))
+        except Exception as exc:  # noqa: BLE001 - reported by the test of that page
+            return page, (path, exc)
+
+    selected = [item.callspec.params["page"] for item in request.session.items
+                if getattr(item, "originalname", "") == "test_every_student_notebook_runs_copied_out"]
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        return dict(pool.map(run, selected))
+
+
 @pytest.mark.slow  # every page again in a kernel, as long as executing the book: 12.5 min in all at load ~8
 @pytest.mark.parametrize("page", STUDENT_PAGES)
-def test_every_student_notebook_runs_copied_out(student_root, plain, tmp_path, page):
+def test_every_student_notebook_runs_copied_out(student_runs, plain, tmp_path, page):
     """Copied into an empty folder, run top to bottom in a fresh kernel: no error, nothing on stderr, the
     check cells say "not implemented yet", every 3D view is embedded and shows in nbconvert's HTML."""
-    from tests.test_notebooks import _copy_out, _execute, _outputs
+    from tests.test_notebooks import _outputs
 
     from .test_notebook_render import _export
 
-    path = _copy_out(student_root, tmp_path, page)
-    nb = _execute(path)   # nbclient raises on the first cell error
+    path, nb = student_runs[page]
+    if isinstance(nb, BaseException):
+        raise nb          # nbclient raised on the first cell error
     stderr = [o.get("text", "") for c in nb.cells for o in c.get("outputs", []) if o.get("name") == "stderr"]
     assert not stderr, f"{page}: the notebook writes to stderr: {stderr[:2]}"
     for cell in nb.cells:
