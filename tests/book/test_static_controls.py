@@ -31,9 +31,10 @@ ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--
         "--disable-component-update", "--disable-sync", "--use-gl=swiftshader", "--enable-unsafe-swiftshader"]
 WIDGET_MANAGER = re.compile(r"html-manager|embed-amd|require(\.min)?\.js|curvlib-require-config", re.I)
 LIVE_WIDGET = re.compile(r"^\s*import ipywidgets", re.M)
-# Issue 16 wants every page under 4 MB loaded, but the theme, its icon font and MathJax alone come to about
-# 4.8 MB on every page (measured on book/intro): the embedded frames of a page get at most 1 MB on top of that.
-FRAMES_BUDGET = 1024 * 1024
+# Issue 16 wants every page under 4 MB loaded; the theme, its icon font and MathJax come to about 3.2 MB on
+# every page (measured on book/intro, tests/book/test_page_weight.py), so the embedded frames of a page get at
+# most 0.6 MB on top of that (measured: 0.15-0.32 MB on the three scrubber pages).
+FRAMES_BUDGET = 600 * 1024
 FRAME = re.compile(r'"data:image/[a-z+]+;base64,[^"]*"')
 
 
