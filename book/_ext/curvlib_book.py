@@ -14,7 +14,9 @@
 * Page weight (issue 16: every page under 4 MB): the theme's SVG+JS Font
   Awesome (``fontawesome.js``, 1.5 MB on every page) is removed after the
   build; the icons come from the Font Awesome CSS and webfont that the
-  theme's stylesheet already carries (tests/book/test_page_weight.py).
+  theme's stylesheet already carries (tests/book/test_page_weight.py); so
+  is the search index on every page but the search page (its only user
+  there, the theme's search-as-you-type, is off).
 
 * Launch buttons (Binder, Colab) need the public address of the
   repository, which the sources cannot know: they appear when the build is
@@ -94,25 +96,35 @@ def _widget_shim_only_with_widgets(app, pagename, templatename, context, doctree
 
 
 FONTAWESOME_JS = re.compile(r'[ \t]*<script defer src="[^"]*_static/scripts/fontawesome\.js(\?[^"]*)?"></script>\n?')
+SEARCHINDEX_JS = re.compile(r'[ \t]*<script src="(\.\./)*searchindex\.js"></script>\n?')
 
 
 def _drop_fontawesome_js(app, exception):
-    """Remove the theme's Font Awesome script (1.5 MB, SVG+JS) from every page the build wrote.
+    """Remove two scripts the theme's layout template writes into every page, unused there.
 
-    pydata-sphinx-theme's stylesheet already carries Font Awesome's CSS and its webfonts
-    (_static/vendor/fontawesome/webfonts/, a font fetched only when an icon uses it), so the icons
-    show without the script, which only swaps each ``<i>`` for an inline SVG. The script tag is
-    written by the theme's layout template, out of reach of ``html-page-context``.
+    * The theme's Font Awesome script (1.5 MB, SVG+JS): pydata-sphinx-theme's stylesheet already
+      carries Font Awesome's CSS and its webfonts (_static/vendor/fontawesome/webfonts/, a font
+      fetched only when an icon uses it), so the icons show without the script, which only swaps
+      each ``<i>`` for an inline SVG.
+    * The search index (0.17 MB) on every page but the search page: the theme loads it for its
+      search-as-you-type dialog, which is off here (``search_as_you_type`` is False, the theme's
+      default), so the dialog sends the query to search.html, which loads the index itself.
+
+    The tags are written by the theme's layout template, out of reach of ``html-page-context``.
     """
     if exception is not None or app.builder.format != "html":
         return
+    as_you_type = str((app.config.html_theme_options or {}).get("search_as_you_type", False)).lower() == "true"
     out = pathlib.Path(app.outdir)
     for page in out.rglob("*.html"):
         if page.relative_to(out).parts[0].startswith("_") or page.relative_to(out).parts[0] == "views":
             continue
         text = page.read_text(encoding="utf-8")
-        if "fontawesome.js" in text:
-            page.write_text(FONTAWESOME_JS.sub("", text), encoding="utf-8")
+        new = FONTAWESOME_JS.sub("", text)
+        if not as_you_type and page.relative_to(out).as_posix() != "search.html":
+            new = SEARCHINDEX_JS.sub("", new)
+        if new != text:
+            page.write_text(new, encoding="utf-8")
 
 
 def _launch_config(app, config):

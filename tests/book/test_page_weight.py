@@ -32,12 +32,12 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
         "--disable-component-update", "--disable-sync", "--use-gl=swiftshader", "--enable-unsafe-swiftshader"]
 MB = 1_000_000
-# Measured on book/intro and book/second-fundamental-form (scripts/build_page.py, 2026-12-18): the shared
-# scripts and stylesheets a page references come to 3.02 MB (tex-svg.js 2.11 MB, the theme's CSS 0.40 MB,
-# its scripts, Sphinx's), and in Chromium the page loads 3.0-3.2 MB of them (with the search index and the
-# Font Awesome webfont). 3.3 MB leaves a little room for a small new stylesheet, and at least 0.7 MB for the
-# page's own HTML, figures and views under the 4 MB; the old set (4.8 MB) fails by far.
-SHARED_BUDGET = 3.3 * MB
+# The scripts and stylesheets a page references come to 2.82 MB (book/intro: tex-svg.js 2.11 MB, the theme's
+# CSS 0.40 MB, its scripts, Sphinx's; no fontawesome.js, no search index but on search.html), and in
+# Chromium the page loads 2.99 MB of shared files (with the Font Awesome webfont). 3.1 MB leaves a little
+# room for a small new stylesheet, and about 0.9 MB for the page's own HTML, figures and views under the
+# issue's 4 MB; the old set (4.8 MB) fails by far.
+SHARED_BUDGET = 3.1 * MB
 # The three header icons of book/intro (light mode, 1200x900) cover 112-392 pixels that differ clearly from
 # their button's background; a button whose icon has no glyph (content '') has no visible <i> at all, and one
 # whose glyph falls back to another font (a box, 56-119 pixels, measured) fails the Font Awesome font checks.
@@ -183,6 +183,12 @@ def check_icons_and_math(context, html_dir, page, need_math=True):
 @pytest.mark.parametrize("page", pages())
 def test_shared_assets_budget(built_book, page):
     check_shared(built_book, page)
+    # the theme's search-as-you-type is off: only search.html needs the index (book/_ext/curvlib_book.py)
+    assert "searchindex.js" not in shared_assets(built_book, page), f"{page} loads the search index"
+
+
+def test_the_search_page_keeps_its_index(built_book):
+    assert "searchindex.js" in (built_book / "search.html").read_text(encoding="utf-8")
 
 
 @pytest.mark.parametrize("page", ["book/second-fundamental-form", "book/intro"])
