@@ -166,22 +166,6 @@ def test_radius_below_every_edge_is_the_one_ring():
     assert not np.allclose(c.H, b.H)                                   # 0.2 is past the 1-ring
 
 
-def test_radius_converges_on_a_torus():
-    # a ball of 2 mean edge lengths on tori of 48, 96, 192 major steps: measured RMS errors of H, kmin,
-    # kmax and K fall 3.7-4.0x per doubling (order 2 in h, as with rings); demand 3.2x
-    err = []
-    for n in (48, 96, 192):
-        s = curvlib.shapes.torus(1.0, 0.4, n)
-        c = curvlib.corrected_curvature(s.V, s.F, radius=2 * _mean_edge(s.V, s.F))
-        assert np.isfinite(c.H).all()
-        np.testing.assert_allclose(c.H, (c.kmin + c.kmax) / 2, rtol=1e-12, atol=1e-12)
-        np.testing.assert_allclose(c.K, c.kmin * c.kmax, rtol=1e-12, atol=1e-12)
-        err.append([np.sqrt(np.mean((x - y) ** 2)) for x, y in ((c.H, s.H), (c.kmin, s.kmin), (c.kmax, s.kmax),
-                                                                 (c.K, s.K))])
-    err = np.array(err)
-    assert (err[:-1] / err[1:] > 3.2).all(), err
-
-
 def test_radius_options_are_checked():
     s = curvlib.shapes.icosphere(2)
     with pytest.raises(curvlib.MeshError, match="give rings or radius, not both"):

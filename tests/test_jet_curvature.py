@@ -453,21 +453,6 @@ def test_constant_term_order_on_clean_meshes(name):
     assert p > p0 - 0.1 and p > 1.9, (p, p0, es)
 
 
-def test_constant_term_is_more_accurate_on_a_noisy_sphere():
-    """Icosphere(4) of radius 2 with normal noise of 0.05 mean edge lengths (the benchmark's), balls of 5h
-    and of 0.4 (~2.6h): the RMS error of kmin, kmax with the constant term is 0.51 and 0.62 of the default's
-    (measured, seeds 1-3: 0.51-0.52 and 0.61-0.62); asserted < 0.65 and < 0.75."""
-    s = curvlib.shapes.icosphere(4, radius=2.0)
-    h = curvlib.edge_lengths(s.V, s.F).mean()
-    V = s.V + (0.05 * h * np.random.default_rng(1).standard_normal(len(s.V)))[:, None] * (s.V / 2.0)
-    for radius, bound in ((5 * h, 0.65), (0.4, 0.75)):
-        e = []
-        for interpolate in (True, False):
-            c = curvlib.curvature(V, s.F, "jet", radius=radius, interpolate=interpolate)
-            e.append(np.sqrt(np.mean(np.r_[c.kmin - 0.5, c.kmax - 0.5] ** 2)))
-        assert e[1] < bound * e[0], (radius, e)
-
-
 def test_constant_term_on_the_command_line(tmp_path):
     """--no-interpolate reaches jet_curvature; --interpolate is the default's result."""
     from curvlib import __main__ as cli

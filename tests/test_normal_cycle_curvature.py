@@ -148,21 +148,6 @@ def test_radius_ball_is_the_brute_force_ball():
         assert all(np.isnan(x[~referenced]).all() for x in c)
 
 
-def test_radius_converges_on_a_torus():
-    # a ball of 2 mean edge lengths on tori of 48, 96, 192 major steps: measured RMS errors of H, kmin,
-    # kmax fall 3.6-4.0x per doubling (order 2 in h, as with rings); demand 3.2x
-    err = []
-    for n in (48, 96, 192):
-        s = curvlib.shapes.torus(1.0, 0.4, n)
-        c = curvlib.normal_cycle_curvature(s.V, s.F, radius=2 * _mean_edge(s.V, s.F))
-        assert np.isfinite(c.H).all()
-        np.testing.assert_allclose(c.H, (c.kmin + c.kmax) / 2, rtol=1e-12, atol=1e-12)
-        np.testing.assert_allclose(c.K, c.kmin * c.kmax, rtol=1e-12, atol=1e-12)
-        err.append([np.sqrt(np.mean((x - y) ** 2)) for x, y in ((c.H, s.H), (c.kmin, s.kmin), (c.kmax, s.kmax))])
-    err = np.array(err)
-    assert (err[:-1] / err[1:] > 3.2).all(), err
-
-
 def test_radius_smooths_noise_better_than_two_rings():
     # an icosphere (level 4, R = 1) with normal noise of 0.1 mean edge lengths: the 2-ring's RMS H error
     # is 0.21-0.22, a ball of 4 mean edges' 0.073-0.076 (three seeds); demand half the 2-ring's

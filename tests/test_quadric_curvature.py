@@ -265,17 +265,3 @@ def test_constant_term_sphere_convergence():
         check_frames(c, curvlib.vertex_normals(s.V, s.F, "angle"))
     assert errors[0] / errors[1] > 3.3 and errors[1] / errors[2] > 3.3, errors
 
-
-def test_constant_term_is_more_accurate_on_a_noisy_sphere():
-    """Icosphere(4) of radius 2 with normal noise of 0.05 mean edge lengths (the benchmark's), balls of 5h
-    and of 0.4 (~2.6h): the RMS error of kmin, kmax with the constant term is 0.50 and 0.61 of the
-    default's (measured, seeds 1-3: 0.50-0.52 and 0.60-0.61); asserted < 0.65 and < 0.75."""
-    s = curvlib.shapes.icosphere(4, radius=2.0)
-    h = curvlib.edge_lengths(s.V, s.F).mean()
-    V = s.V + (0.05 * h * np.random.default_rng(1).standard_normal(len(s.V)))[:, None] * (s.V / 2.0)
-    for radius, bound in ((5 * h, 0.65), (0.4, 0.75)):
-        e = []
-        for interpolate in (True, False):
-            c = curvlib.curvature(V, s.F, "quadric", radius=radius, interpolate=interpolate)
-            e.append(np.sqrt(np.mean(np.r_[c.kmin - 0.5, c.kmax - 0.5] ** 2)))
-        assert e[1] < bound * e[0], (radius, e)

@@ -123,3 +123,37 @@ def test_rings_default_is_two_rings_exactly(fn):
     a, b = fn(s.V, s.F), fn(s.V, s.F, rings=2)
     for x, y in zip(a, b):
         assert np.array_equal(x, y, equal_nan=True)
+
+
+@pytest.mark.parametrize("method, quantities", [("corrected", ("H", "kmin", "kmax", "K")),
+                                                ("normal_cycle", ("H", "kmin", "kmax"))])
+def test_ball_measures_converge_on_a_torus(method, quantities):
+    # a ball of 2 mean edge lengths on tori of 48, 96, 192 major steps: measured RMS errors fall 3.7-4.0x
+    # (corrected: H, kmin, kmax, K) and 3.6-4.0x (normal_cycle: H, kmin, kmax) per doubling (order 2 in h, as
+    # with rings); demand 3.2x
+    err = []
+    for n in (48, 96, 192):
+        s = curvlib.shapes.torus(1.0, 0.4, n)
+        c = curvlib.curvature(s.V, s.F, method, radius=2 * _mean_edge(s))
+        assert np.isfinite(c.H).all()
+        np.testing.assert_allclose(c.H, (c.kmin + c.kmax) / 2, rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(c.K, c.kmin * c.kmax, rtol=1e-12, atol=1e-12)
+        err.append([np.sqrt(np.mean((getattr(c, q) - getattr(s, q)) ** 2)) for q in quantities])
+    err = np.array(err)
+    assert (err[:-1] / err[1:] > 3.2).all(), err
+
+
+@pytest.mark.parametrize("method", ["quadric", "jet"])
+def test_constant_term_is_more_accurate_on_a_noisy_sphere(method):
+    """Icosphere(4) of radius 2 with normal noise of 0.05 mean edge lengths (the benchmark's), balls of 5h
+    and of 0.4 (~2.6h): the RMS error of kmin, kmax with the constant term is 0.50 and 0.61 (quadric), 0.51
+    and 0.62 (jet) of the default's (measured, seeds 1-3: 0.50-0.52 and 0.60-0.62); asserted < 0.65, < 0.75."""
+    s = curvlib.shapes.icosphere(4, radius=2.0)
+    h = curvlib.edge_lengths(s.V, s.F).mean()
+    V = s.V + (0.05 * h * np.random.default_rng(1).standard_normal(len(s.V)))[:, None] * (s.V / 2.0)
+    for radius, bound in ((5 * h, 0.65), (0.4, 0.75)):
+        e = []
+        for interpolate in (True, False):
+            c = curvlib.curvature(V, s.F, method, radius=radius, interpolate=interpolate)
+            e.append(np.sqrt(np.mean(np.r_[c.kmin - 0.5, c.kmax - 0.5] ** 2)))
+        assert e[1] < bound * e[0], (radius, e)
