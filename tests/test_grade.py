@@ -37,21 +37,9 @@ TIMEOUT = 60
 
 
 def _solutions():
-    """{exercise: code} of the book's solutions (the code cells between a check cell and the next heading)."""
+    """{exercise: code} of the book's solutions."""
     teacher = curvlib_notebook.page_to_notebook(ROOT / "book" / "exercises.md", curvlib_notebook.Book(ROOT))
-    solutions, current = {}, None
-    for cell in teacher.cells:
-        tags = cell.metadata.get("tags", [])
-        if "curvlib-exercise" in tags:
-            current = None
-        elif "curvlib-check" in tags:
-            current = cell.metadata["curvlib"]["exercise"]
-            solutions[current] = []
-        elif cell.cell_type == "markdown" and cell.source.lstrip().startswith(("### ", "## ", '<a id="ex-')):
-            current = None
-        elif cell.cell_type == "code" and current:
-            solutions[current].append(cell.source)
-    return {name: "\n\n".join(code) for name, code in solutions.items()}
+    return curvlib_notebook.reference_solutions(teacher)
 
 
 def _stubs(nb):

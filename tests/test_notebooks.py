@@ -332,24 +332,13 @@ def test_student_notebook_with_the_reference_solutions_passes_every_check(book, 
     import nbformat
 
     teacher = curvlib_notebook.page_to_notebook(ROOT / "book" / "exercises.md", book)
-    solutions, current = {}, None
-    for cell in teacher.cells:
-        tags = cell.metadata.get("tags", [])
-        if "curvlib-exercise" in tags:
-            current = None
-        elif "curvlib-check" in tags:
-            current = cell.metadata["curvlib"]["exercise"]
-            solutions[current] = []
-        elif cell.cell_type == "markdown" and cell.source.lstrip().startswith(("### ", "## ", '<a id="ex-')):
-            current = None
-        elif cell.cell_type == "code" and current:
-            solutions[current].append(cell.source)
+    solutions = curvlib_notebook.reference_solutions(teacher)
     path = _copy_out(student_root, tmp_path, "exercises")
     nb = nbformat.read(path, as_version=4)
     stubs = [c for c in nb.cells if "curvlib-exercise" in c.metadata.get("tags", [])]
     assert len(stubs) >= 5 and all(solutions.get(c.metadata["curvlib"]["exercise"]) for c in stubs), sorted(solutions)
     for cell in stubs:
-        cell.source = "\n\n".join(solutions[cell.metadata["curvlib"]["exercise"]])
+        cell.source = solutions[cell.metadata["curvlib"]["exercise"]]
     nbformat.write(nb, path)
     nb = _execute(path)
     checks = [c for c in nb.cells if "curvlib-check" in c.metadata.get("tags", [])]

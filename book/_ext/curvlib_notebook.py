@@ -153,6 +153,24 @@ def _directive_title(name, arg):
 # --------------------------------------------------------------------------- one page
 
 
+def reference_solutions(nb):
+    """{exercise: code} of an instructor notebook's solutions: the code cells between an exercise's check
+    cell and the next heading or exercise (what pasting the solutions into the student stubs uses)."""
+    solutions, current = {}, None
+    for cell in nb.cells:
+        tags = cell.metadata.get("tags", [])
+        if "curvlib-exercise" in tags:
+            current = None
+        elif "curvlib-check" in tags:
+            current = cell.metadata["curvlib"]["exercise"]
+            solutions[current] = []
+        elif cell.cell_type == "markdown" and cell.source.lstrip().startswith(("### ", "## ", '<a id="ex-')):
+            current = None
+        elif cell.cell_type == "code" and current:
+            solutions[current].append(cell.source)
+    return {name: "\n\n".join(code) for name, code in solutions.items()}
+
+
 def page_to_notebook(path, book, *, repository_url=None, executed=None):
     """The notebook of one MyST page (see the module docstring); returns an nbformat notebook.
 
