@@ -22,6 +22,7 @@ vectors of :mod:`curvlib._corners` are these up to sign (``a_i = e_{i+2}``,
 import numpy as np
 
 from . import _tol
+from ._cm import axpy as _axpy, cross as _cross, dot as _dot, edges as _edges, gather as _gather  # noqa: F401 (re-exported until every kernel imports _cm)
 
 BLOCK = 1 << 14
 """Faces per block: about 60 live (b,) float arrays of 128 kB fit in the L2/L3 caches."""
@@ -30,46 +31,6 @@ BLOCK = 1 << 14
 def _blocks(m):
     for s in range(0, m, BLOCK):
         yield slice(s, min(s + BLOCK, m))
-
-
-def _cross(a, b):
-    """``a x b`` of coordinate triples (in ``np.cross``'s order), accumulating in place."""
-    out = []
-    for i, j in ((1, 2), (2, 0), (0, 1)):
-        c = a[i] * b[j]
-        c -= a[j] * b[i]
-        out.append(c)
-    return tuple(out)
-
-
-def _dot(a, b, out=None):
-    """``a . b`` of coordinate tuples (of any length), summed left to right in place."""
-    out = np.multiply(a[0], b[0], out=out)
-    for x, y in zip(a[1:], b[1:]):
-        out += x * y
-    return out
-
-
-def _axpy(sign, x, y, z):
-    """``z + sign * (x * y)`` (sign +-1), in place in a fresh array."""
-    t = x * y
-    if sign < 0:
-        return np.subtract(z, t, out=t)
-    return np.add(z, t, out=t)
-
-
-def _gather(XT, idx):
-    """The three coordinate rows of the (3, n) array XT at the vertices idx."""
-    return (XT[0][idx], XT[1][idx], XT[2][idx])
-
-
-def _edges(VT, FT, s):
-    """Corner positions of the faces in block s and their edges e0, e1, e2."""
-    p0, p1, p2 = (_gather(VT, FT[i, s]) for i in range(3))
-    e0 = tuple(p2[k] - p1[k] for k in range(3))
-    e1 = tuple(p0[k] - p2[k] for k in range(3))
-    e2 = tuple(p1[k] - p0[k] for k in range(3))
-    return e0, e1, e2
 
 
 def max_normals(VT, FT, n):

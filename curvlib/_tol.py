@@ -8,9 +8,25 @@ is treated exactly like the unscaled one.
 #: is treated as degenerate (zero area) by the area and cotangent formulas.
 DEGENERATE = 1e-14
 
+#: A weighted vertex normal whose length is at most ``NORMAL_CANCEL`` times the sum of
+#: the lengths of its weighted face normals has cancelled out (a vertex whose faces
+#: point in opposite directions): it is undefined, returned as 0 / NaN.
+NORMAL_CANCEL = 1e-14
+
 #: Meshes must fit in ``[-COORDINATE_LIMIT, COORDINATE_LIMIT]^3`` and, unless all
 #: vertices coincide, span more than ``1 / COORDINATE_LIMIT``: products of up to
 #: four lengths (areas squared, cotangent numerators) then stay inside float64
 #: (no overflow to inf, no underflow to 0). Measured: an icosphere scaled by
 #: 1e60 or 1e-60 already breaks some estimators; 1e50 and 1e-50 do not.
 COORDINATE_LIMIT = 1e50
+
+
+def degenerate(cross_norm, max_l2):
+    """Boolean mask of degenerate faces: ``|a x b| <= DEGENERATE * max |e_i|^2`` (the one test).
+
+    `cross_norm` is twice the face area, `max_l2` the largest squared edge
+    length of the face (arrays of the same shape). Scale-free, so a mesh
+    scaled by 1e-8 or 1e8 gives the same mask; a face with a zero-length
+    edge is always degenerate.
+    """
+    return cross_norm <= DEGENERATE * max_l2
