@@ -2,8 +2,9 @@
 
 import numpy as np
 
-from ._corners import corner_sum, corners, dot3
+from ._corners import corner_sum, dot3
 from ._degenerate import degenerate_faces
+from ._normals import vertex_normals_cm
 from .check_mesh import MeshError, check_mesh, _mesh_arg
 
 __all__ = ["vertex_normals", "VERTEX_NORMAL_WEIGHTINGS"]
@@ -75,11 +76,16 @@ def vertex_normals(V, F=None, weighting="area"):
     if weighting not in VERTEX_NORMAL_WEIGHTINGS:
         raise MeshError(f"unknown vertex normal weighting {weighting!r}; choose one of {', '.join(VERTEX_NORMAL_WEIGHTINGS)}")
     V, F = check_mesh(*_mesh_arg(V, F))
-    return _vertex_normals(corners(V, F), F, len(V), weighting)
+    NT = vertex_normals_cm(np.ascontiguousarray(V.T), np.ascontiguousarray(F.T), len(V), weighting)
+    return np.ascontiguousarray(NT.T)
 
 
 def _vertex_normals(cs, F, n, weighting):
-    """:func:`vertex_normals` of a checked mesh from precomputed corners (weighting checked)."""
+    """:func:`vertex_normals` of a checked mesh from precomputed corners (weighting checked).
+
+    Kept only until its two importers (mean_curvature, face_second_fundamental_forms) call
+    :func:`curvlib._normals.vertex_normals_cm`; then deleted.
+    """
     cross_norm = cs.cross_norm[0]
     a2 = cs.a2
     ok = ~degenerate_faces(cross_norm, a2.T)
