@@ -1,14 +1,15 @@
 """Shared machinery of the curvature tensor estimators (private).
 
 Tangent frames at the vertices, closed-form eigen-decomposition of stacks of
-symmetric 2x2 tensors, lifting 2D directions back to 3D, k-ring
-neighbourhoods as sparse matrices, and the common result type.
+symmetric 2x2 tensors, lifting 2D directions back to 3D, and the common result type (the k-ring
+neighbourhoods are in :mod:`curvlib._neighbourhoods`).
 """
 
 from typing import NamedTuple
 
 import numpy as np
-import scipy.sparse as sp
+
+from ._cm import cross, dot
 
 
 class Curvature(NamedTuple):
@@ -38,11 +39,11 @@ def tangent_frames(N):
 
     Rows of `N` that are zero (no normal) give zero frames.
     """
-    T1, T2 = _tangent_frames_cm(np.ascontiguousarray(np.asarray(N, dtype=np.float64).T))
+    T1, T2 = tangent_frames_cm(np.ascontiguousarray(np.asarray(N, dtype=np.float64).T))
     return np.ascontiguousarray(T1.T), np.ascontiguousarray(T2.T)
 
 
-def _tangent_frames_cm(NT):
+def tangent_frames_cm(NT):
     """:func:`tangent_frames` in the coordinate-major layout: (3, n) normals in, (3, n) frames out.
 
     ``T1`` is the coordinate axis least aligned with n (the first on ties, as
@@ -58,15 +59,14 @@ def _tangent_frames_cm(NT):
     T1 = np.empty((3, len(x)))
     for k, (pk, nk) in enumerate(((p0, x), (p1, y), (p2, z))):
         np.subtract(pk, s * nk, out=T1[k])
-    norm = np.sqrt(T1[0] * T1[0] + T1[1] * T1[1] + T1[2] * T1[2])
-    ok = np.sqrt(x * x + y * y + z * z) > 0.5
+    norm = np.sqrt(dot(T1, T1))
+    ok = np.sqrt(dot(NT, NT)) > 0.5
     T1 /= np.where(ok, norm, 1.0)
     T1[:, ~ok] = 0.0
-    T2 = np.empty_like(T1)
-    np.subtract(y * T1[2], z * T1[1], out=T2[0])
-    np.subtract(z * T1[0], x * T1[2], out=T2[1])
-    np.subtract(x * T1[1], y * T1[0], out=T2[2])
-    return T1, T2
+    return T1, np.array(cross(NT, T1))
+
+
+_tangent_frames_cm = tangent_frames_cm  # old name, until normal_cycle_curvature imports the new one
 
 
 def eig_sym2(a, b, c):
@@ -134,54 +134,6 @@ def result(kmin, kmax, dmin, dmax, valid=None):
         kmin[bad] = kmax[bad] = np.nan
         dmin[bad] = dmax[bad] = np.nan
     return Curvature(kmin * kmax, 0.5 * (kmin + kmax), kmin, kmax, dmin, dmax)
-
-
-def adjacency(F, n):
-    """Symmetric (n, n) CSR vertex adjacency (1 on edges, 0 on the diagonal), int8."""
-    it = _index_dtype(F, n)
-    i = np.concatenate([F[:, 0], F[:, 1], F[:, 2]]).astype(it)
-    j = np.concatenate([F[:, 1], F[:, 2], F[:, 0]]).astype(it)
-    A = sp.csr_matrix((np.ones(2 * len(i), dtype=np.int8), (np.concatenate([i, j]), np.concatenate([j, i]))), shape=(n, n))
-    A.data[:] = 1
-    return A
-
-
-def _index_dtype(F, n):
-    """int32 when every vertex and corner index fits (scipy's own index type: no conversions)."""
-    return np.int32 if max(n, 3 * len(F)) < 2**31 - 1 else np.int64
-
-
-def ring_matrix(F, n, rings):
-    """Boolean-valued (n, n) CSR: entry (i, j) = 1 iff j is in the `rings`-ring of i (i itself included)."""
-    A = adjacency(F, n)
-    # int32: the products count paths (up to the valence + 1), which would wrap in int8 and, at a
-    # count of exactly 256, vanish from the product (scipy drops zero sums)
-    step = (A + sp.identity(n, dtype=np.int8, format="csr")).tocsr().astype(np.int32)
-    step.data[:] = 1
-    Rk = step.copy()  # the 1-ring; each product adds a ring (no product with the identity first)
-    for _ in range(rings - 1):
-        Rk = (Rk @ step).tocsr()
-        Rk.data[:] = 1
-    Rk.sort_indices()
-    return Rk
-
-
-def face_star(F, n, rings):
-    """(n, m) CSR: entry (i, f) = 1 iff face f has a vertex in the ``(rings - 1)``-ring of i.
-
-    ``rings=1`` is the one-ring star (the faces incident to i).
-    """
-    m = len(F)
-    it = _index_dtype(F, n)
-    # the (m, n) face-vertex matrix is CSR as it stands; its transpose is a counting sort
-    FV = sp.csr_matrix((np.ones(3 * m, dtype=np.int8), np.asarray(F).ravel().astype(it), np.arange(0, 3 * m + 1, 3, dtype=it)),
-                       shape=(m, n))
-    VF = FV.T.tocsr()
-    VF.sum_duplicates()
-    if rings > 1:
-        VF = (ring_matrix(F, n, rings - 1) @ VF).tocsr()
-    VF.data[:] = 1
-    return VF
 
 
 def check_rings(rings, name="rings"):

@@ -13,6 +13,13 @@ DEGENERATE = 1e-14
 #: point in opposite directions): it is undefined, returned as 0 / NaN.
 NORMAL_CANCEL = 1e-14
 
+#: A face's 3x3 normal equations of Rusinkiewicz's fit (``A = M^T M``, M the 6 x 3 edge
+#: system) are solved only where ``|det A| > FACE_FORM_CONDITION * tr'^3`` (``tr'`` = the
+#: middle diagonal entry ``|u|^2 + |v|^2``, which bounds A's eigenvalues): slivers too thin
+#: for a well-conditioned fit are skipped like degenerate faces. Scale-free (both sides are
+#: length^6).
+FACE_FORM_CONDITION = 1e-14
+
 #: Meshes must fit in ``[-COORDINATE_LIMIT, COORDINATE_LIMIT]^3`` and, unless all
 #: vertices coincide, span more than ``1 / COORDINATE_LIMIT``: products of up to
 #: four lengths (areas squared, cotangent numerators) then stay inside float64

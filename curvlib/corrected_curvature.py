@@ -2,10 +2,11 @@
 
 import numpy as np
 
-from ._neighbourhoods import ball_face_sums, check_rings_or_radius
-from ._rusink_core import _blocks, _cross, _dot, _gather, max_normals
-from ._tensor_frames import (Curvature, _tangent_frames_cm, check_normals, check_rings, face_star,
-                             principal_from_tensor, result)
+from ._neighbourhoods import ball_face_sums, check_rings_or_radius, star_sums
+from ._cm import dot
+from ._rusink_core import corrected_measures, max_normals
+from ._tensor_frames import (Curvature, check_normals, check_rings, principal_from_tensor, result,
+                             tangent_frames_cm)
 from .check_mesh import check_mesh, _mesh_arg, MeshError
 
 __all__ = ["corrected_curvature"]
@@ -146,19 +147,19 @@ def corrected_curvature(V, F=None, *, rings=None, radius=None, normals=None, hk=
     n = len(V)
     VT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(F.T)
     UT = max_normals(VT, FT, n) if normals is None else np.ascontiguousarray(check_normals(normals, n).T)
-    X = _face_measures_cm(VT, FT, UT)
+    X = corrected_measures(VT, FT, UT)
     if radius is not None:   # the faces touching each vertex's ball (as normal_cycle_curvature)
         S = ball_face_sums(V, F, radius, X.T)
     elif rings == 1:  # the incident faces: one bincount per measure
         f = FT.ravel()
         S = np.stack([np.bincount(f, weights=np.tile(x, 3), minlength=n) for x in X])
     else:
-        S = np.ascontiguousarray((face_star(F, n, rings) @ X.T).T)
+        S = star_sums(F, n, rings, X.T)
     m0, m1, m2 = S[0], S[1], S[2]
     M00, M01, M02, M11, M12, M22 = S[3:]
-    valid = (m0 > 0) & (_dot(UT, UT) > 0.25)
+    valid = (m0 > 0) & (dot(UT, UT) > 0.25)
     s0 = np.where(valid, m0, 1.0)
-    T1T, T2T = _tangent_frames_cm(UT)
+    T1T, T2T = tangent_frames_cm(UT)
 
     def form(p, q):  # p^T M q for the symmetric M, per vertex
         return (M00 * p[0] * q[0] + M11 * p[1] * q[1] + M22 * p[2] * q[2] + M01 * (p[0] * q[1] + p[1] * q[0])
@@ -174,28 +175,3 @@ def corrected_curvature(V, F=None, *, rings=None, radius=None, normals=None, hk=
     K = np.where(valid, m2 / s0, np.nan)
     return Curvature(K, H, out.kmin, out.kmax, out.dmin, out.dmax)
 
-
-def _face_measures_cm(VT, FT, UT):
-    """(9, m): mu0, mu1, mu2 and the symmetrised anisotropic measure (xx, xy, xz, yy, yz, zz) of
-    every face, as :func:`_face_measures` (the reference), in blocks on coordinate-major arrays."""
-    m = FT.shape[1]
-    X = np.empty((9, m))
-    for s in _blocks(m):
-        x0, x1, x2 = (_gather(VT, FT[i, s]) for i in range(3))
-        u0, u1, u2 = (_gather(UT, FT[i, s]) for i in range(3))
-        ub = tuple((u0[k] + u1[k] + u2[k]) / 3.0 for k in range(3))
-        x01 = tuple(x1[k] - x0[k] for k in range(3))
-        x02 = tuple(x2[k] - x0[k] for k in range(3))
-        u01 = tuple(u1[k] - u0[k] for k in range(3))
-        u02 = tuple(u2[k] - u0[k] for k in range(3))
-        X[0, s] = 0.5 * _dot(ub, _cross(x01, x02))
-        u20 = tuple(u0[k] - u2[k] for k in range(3))
-        t = _cross(u20, x01)
-        t2 = _cross(u01, x02)
-        X[1, s] = 0.5 * _dot(ub, tuple(t[k] + t2[k] for k in range(3)))
-        X[2, s] = 0.5 * _dot(u0, _cross(u1, u2))
-        a, b = _cross(x01, ub), _cross(x02, ub)
-        for r, (i, j) in enumerate(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))):
-            # sym(muXY)[i, j] with muXY[X, Y] = (a[X] u02[Y] - b[X] u01[Y]) / 2
-            X[3 + r, s] = 0.25 * ((a[i] * u02[j] - b[i] * u01[j]) + (a[j] * u02[i] - b[j] * u01[i]))
-    return X

@@ -4,7 +4,9 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ._rusink_core import _blocks, face_forms_block
+from . import _rusink_core
+from ._cm import blocks
+from ._rusink_core import face_forms_block
 from ._tensor_frames import check_normals
 from .check_mesh import check_mesh, _mesh_arg
 from ._corners import corners
@@ -36,7 +38,7 @@ def _solve_face_forms(V, F, N, typeset=False):
     ef, ff, gf = np.empty(m), np.empty(m), np.empty(m)
     ok = np.empty(m, dtype=bool)
     T, B, nf = np.empty((m, 3)), np.empty((m, 3)), np.empty((m, 3))
-    for s in _blocks(m):
+    for s in blocks(m, _rusink_core.BLOCK):
         r = face_forms_block(VT, NT, FT, s, typeset)
         ef[s], ff[s], gf[s], ok[s] = r["ef"], r["ff"], r["gf"], r["ok"]
         for k in range(3):

@@ -3,8 +3,9 @@
 import numpy as np
 
 from ._degenerate import degenerate_faces
-from ._rusink_core import _dot, max_normals, rusinkiewicz_tensors
-from ._tensor_frames import _tangent_frames_cm, check_normals, principal_from_tensor, result
+from ._cm import dot
+from ._rusink_core import max_normals, rusinkiewicz_tensors
+from ._tensor_frames import check_normals, principal_from_tensor, result, tangent_frames_cm
 from ._areas import check_area, corner_area_array
 from .check_mesh import check_mesh, _mesh_arg
 
@@ -120,13 +121,13 @@ def rusinkiewicz_curvature(V, F=None, *, normals=None, area="mixed", _typeset=Fa
     # blocked per-face kernels on the transposed (coordinate-major) arrays, see _rusink_core
     VT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(F.T)
     NT = max_normals(VT, FT, n) if normals is None else np.ascontiguousarray(check_normals(normals, n).T)
-    T1T, T2T = _tangent_frames_cm(NT)
+    T1T, T2T = tangent_frames_cm(NT)
     if area in ("voronoi", "circumcentric"):   # a precomputed (m, 3) corner-area array
         Cvor = corner_area_array(V, F, area)
         ka, kb, kc, A = rusinkiewicz_tensors(VT, FT, NT, T1T, T2T, "voronoi", Cvor, typeset=_typeset)
     else:
         ka, kb, kc, A = rusinkiewicz_tensors(VT, FT, NT, T1T, T2T, area, None, typeset=_typeset)
-    valid = (A > 0) & (np.sqrt(_dot(NT, NT)) > 0.5)
+    valid = (A > 0) & (np.sqrt(dot(NT, NT)) > 0.5)
     sA = np.where(valid, A, 1.0)
     kmin, kmax, dmin, dmax = principal_from_tensor(ka / sA, kb / sA, kc / sA, T1T.T, T2T.T)
     return result(kmin, kmax, dmin, dmax, valid)

@@ -3,8 +3,9 @@
 import numpy as np
 
 from ._ncycle_core import face_normals_and_area_normals
-from ._rusink_core import _blocks, _dot, _gather
-from ._tensor_frames import _tangent_frames_cm, principal_from_tensor, result
+from ._cm import dot
+from ._rusink_core import taubin_sums
+from ._tensor_frames import principal_from_tensor, result, tangent_frames_cm
 from .check_mesh import check_mesh, _mesh_arg
 
 __all__ = ["taubin_curvature"]
@@ -75,38 +76,14 @@ def taubin_curvature(V, F=None):
     True
     """
     V, F = check_mesh(*_mesh_arg(V, F))
-    n, m = len(V), len(F)
+    n = len(V)
     VT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(F.T)
     _, dbl, NT = face_normals_and_area_normals(VT, FT, n)  # twice the face areas; area-weighted normals
-    T1T, T2T = _tangent_frames_cm(NT)
-    # Every face adds, at each corner v and for both of its edges vu, the term of the pair (v, u)
-    # weighted by its area: summed over the faces at edge vu, that is w_vu times the term, with
-    # w_vu the area of the one or two faces at the edge. No edge table is needed.
-    S = np.empty((4, 3, m))  # per corner: sum of weights, and the tensor entries a, b, c
-    for blk in _blocks(m):
-        p = [_gather(VT, FT[i, blk]) for i in range(3)]
-        area = 0.5 * dbl[blk]
-        for j in range(3):
-            fv = FT[j, blk]
-            nv, t1, t2 = _gather(NT, fv), _gather(T1T, fv), _gather(T2T, fv)
-            acc = None
-            for q in (p[(j + 1) % 3], p[(j + 2) % 3]):
-                d = tuple(q[k] - p[j][k] for k in range(3))  # u - v
-                d2, dn = _dot(d, d), _dot(d, nv)
-                x, y = _dot(d, t1), _dot(d, t2)
-                tt = x * x + y * y
-                ok = (tt > 1e-24 * d2) & (d2 > 0)
-                w = np.where(ok, area, 0.0)
-                wk = w * (-2.0 * dn / np.where(ok, d2, 1.0)) / np.where(ok, tt, 1.0)
-                terms = (w, wk * x * x, wk * x * y, wk * y * y)
-                acc = terms if acc is None else tuple(a + t for a, t in zip(acc, terms))
-            for r in range(4):
-                S[r, j, blk] = acc[r]
-    f = FT.ravel()
-    total, a, b, c = (np.bincount(f, weights=S[r].ravel(), minlength=n) for r in range(4))
-    valid = (total > 0) & (_dot(NT, NT) > 0.25)
+    T1T, T2T = tangent_frames_cm(NT)
+    total, a, b, c = taubin_sums(VT, FT, NT, T1T, T2T, dbl)
+    valid = (total > 0) & (dot(NT, NT) > 0.25)
     safe = np.where(valid, total, 1.0)
-    a, b, c = a / safe, b / safe, c / safe
+    a, b, c = a / safe, b / safe, c / safe          # M = sum_u w_vu kappa_vu T T^T in the frame (T1, T2)
     # eigenvalues l of M -> 3 l1 - l2, 3 l2 - l1: the same as the tensor 4 M - tr(M) I
     tr = a + c
     T1, T2 = np.ascontiguousarray(T1T.T), np.ascontiguousarray(T2T.T)
