@@ -560,7 +560,7 @@ def timing(peers, sizes, repeats):
 def _stages(V, F, repeats=5):
     """Where the time of curvlib's K + H (``curvature(method="cotan")``, the fused pass) goes (private helpers)."""
     from curvlib import _cotan_kh
-    from curvlib.edges import _edge_counts
+    from curvlib._halfedge import edge_counts as _edge_counts
     n = len(V)
     Vc, Fc = curvlib.check_mesh(V, F)
     VT, FT = np.ascontiguousarray(Vc.T), np.ascontiguousarray(Fc.T)

@@ -28,8 +28,7 @@ import numpy as np
 
 from . import _tol
 from ._dihedral_h import dihedral_hint
-from .edges import _edge_counts
-from .mean_curvature import _check_oriented
+from ._halfedge import check_oriented, edge_counts
 from .vertex_areas import _corner_areas_block, _referenced_with_area
 
 _BLOCK = 1 << 15  # faces per block: the ~30 (block,) float64 temporaries fit in a 1-2 MB cache
@@ -149,23 +148,23 @@ def cotan_kh(V, F, area="mixed", h="cotan"):
         # each half of the faces
         half = (m // 2 // _BLOCK) * _BLOCK
         with ThreadPoolExecutor(max_workers=2) as pool:
-            counts = pool.submit(_edge_counts, F)
+            counts = pool.submit(edge_counts, F)
             first = pool.submit(_vertex_sums, VT, FT, n, area, 0, half)
             Hint = pool.submit(dihedral_hint, VT, FT, n) if h == "dihedral" else None
             S = _vertex_sums(VT, FT, n, area, half, m)
             S += first.result()
             return _finish(F, FT, area, S, counts.result(), None if Hint is None else Hint.result())
     Hint = dihedral_hint(VT, FT, n) if h == "dihedral" else None
-    return _finish(F, FT, area, _vertex_sums(VT, FT, n, area), _edge_counts(F), Hint)
+    return _finish(F, FT, area, _vertex_sums(VT, FT, n, area), edge_counts(F), Hint)
 
 
 def _finish(F, FT, area, S, counts, Hint=None):
-    """K and H from the vertex sums `S` and the ``_edge_counts`` of the mesh, or the MeshError.
+    """K and H from the vertex sums `S` and the ``edge_counts`` of the mesh, or the MeshError.
 
     `Hint`: the integrated H to use instead of the cotangent one (the dihedral formula).
     """
     n = S.shape[1]
-    _check_oriented(F, counts)
+    check_oriented(F, counts)
     Eu, count, _ = counts
     A = S[_AREA]
     referenced = _referenced_with_area(FT, A, area)

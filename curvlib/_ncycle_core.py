@@ -3,61 +3,22 @@
 No unique-edge table is needed for the per-face sums: every face adds, for
 each of its three half-edges, its half ``beta d d^T / (2 l)`` of the edge
 tensor, computed from its own edge vector and the normal of the face across
-(its *twin*; edges without a twin have no angle). The dihedral angle seen
-from either face of an edge is the same number (the cross product and the
-edge vector both change sign), so each face's share equals that of
-:func:`curvlib.dihedral_angles` on the unique edges. Twins are found with two counting sorts (scipy's CSR construction)
-instead of a comparison sort, so the cost does not depend on the vertex order.
-The per-face work runs on blocks of faces in the coordinate-major layout, as
-in :mod:`curvlib._rusink_core`.
+(its twin, :func:`curvlib._halfedge.twins`; edges without a twin have no
+angle). The dihedral angle seen from either face of an edge is the same
+number, so each face's share equals that of :func:`curvlib.dihedral_angles`
+on the unique edges. The per-face work runs on blocks of :data:`BLOCK` faces
+in the coordinate-major layout of :mod:`curvlib._cm`.
 """
 
 import numpy as np
 import scipy.sparse as sp
 
+from ._cm import blocks
+from ._halfedge import dihedral_block
 from ._normals import vertex_normals_cm
-from ._rusink_core import _blocks, _cross, _dot, _edges
 
-
-def halfedge_twins(FT, n):
-    """Twins of the half-edges, and the unique edges.
-
-    Half-edge ``h = i m + f`` (corner-major) of face f is opposite corner i
-    and runs from ``F[f, i+1]`` to ``F[f, i+2]``; `FT` is the (3, m)
-    transposed faces. Returns ``(twin, lo, hi)``: the (3, m) face of the
-    other half-edge of h's edge where the edge has exactly two half-edges
-    running opposite ways (consistently oriented faces), else -1 (boundary,
-    non-manifold and misoriented edges); and the unique undirected edges
-    ``lo < hi``, sorted.
-    """
-    m = FT.shape[1]
-    it = np.int32 if max(n, 3 * m) < 2**31 - 1 else np.int64
-    F32 = FT.astype(it)
-    tail = F32[[1, 2, 0]].ravel()
-    head = F32[[2, 0, 1]].ravel()
-    lo = np.minimum(tail, head)
-    hi = np.maximum(tail, head)
-    hid = np.arange(3 * m, dtype=it)
-    # counting sort by lo (stable), then the short rows sorted by hi
-    P = sp.csr_matrix((hi, (lo, hid)), shape=(n, 3 * m))
-    Q = sp.csr_matrix((P.indices, P.data, P.indptr), shape=(n, n))
-    Q.sort_indices()
-    order, col, indptr = Q.data, Q.indices, Q.indptr
-    k = len(order)
-    new = np.empty(k, dtype=bool)
-    new[0] = True
-    np.not_equal(col[1:], col[:-1], out=new[1:])
-    new[indptr[:-1][np.diff(indptr) > 0]] = True
-    starts = np.flatnonzero(new)
-    gcount = np.diff(np.append(starts, k))
-    twin = np.full(3 * m, -1, dtype=it)
-    pair = starts[gcount == 2]
-    a, b = order[pair], order[pair + 1]
-    keep = tail[a] != tail[b]  # misoriented pairs (the same direction twice) get no twin
-    a, b = a[keep], b[keep]
-    twin[a], twin[b] = b % m, a % m
-    row = np.repeat(np.arange(n, dtype=it), np.diff(indptr))
-    return twin.reshape(3, m), row[starts], col[starts]
+BLOCK = 1 << 14
+"""Faces per block of :func:`face_tensors`."""
 
 
 def face_normals_and_area_normals(VT, FT, n):
@@ -80,21 +41,12 @@ def face_tensors(VT, FT, nfT, cn0, twin):
     m = FT.shape[1]
     Tf = np.empty((m, 7))
     fok = (nfT[0] != 0) | (nfT[1] != 0) | (nfT[2] != 0)
-    for s in _blocks(m):
-        e = _edges(VT, FT, s)
-        no = (nfT[0, s], nfT[1, s], nfT[2, s])
+    for s in blocks(m, BLOCK):
+        e, lengths, angles = dihedral_block(VT, FT, nfT, fok, twin, s)
         acc = []
         for i in range(3):
-            d = e[i]
-            gf = twin[i, s]                     # -1 (no twin) gathers the last face: masked
-            valid = (gf >= 0) & fok[s] & fok[gf]
-            nt = (nfT[0][gf], nfT[1][gf], nfT[2][gf])
-            y = _dot(_cross(no, nt), d)
-            l = np.sqrt(_dot(d, d))
-            x = _dot(no, nt)
-            x *= l
-            theta = np.where(valid, np.arctan2(y, x), 0.0)
-            sc = theta / (np.where(l > 0, l, 1.0) * 2.0)  # an edge with an angle has two faces
+            d, length = e[i], lengths[i]
+            sc = angles[i] / (np.where(length > 0, length, 1.0) * 2.0)  # an edge with an angle has two faces
             for k, (a, b) in enumerate(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))):
                 t = d[a] * d[b]
                 t *= sc
@@ -106,3 +58,56 @@ def face_tensors(VT, FT, nfT, cn0, twin):
             Tf[s, k] = acc[k]
         Tf[s, 6] = 0.5 * cn0[s]
     return Tf
+
+
+def ring1_pattern(lo, hi, n, dtype=np.int8):
+    """(n, n) canonical CSR of ones: the vertex adjacency of the unique edges ``lo < hi``
+    (sorted by ``(lo, hi)``, as :func:`curvlib._halfedge.twins` returns them) plus the diagonal.
+
+    Assembled row by row (lower neighbours, the vertex, upper neighbours)
+    without a COO conversion.
+    """
+    it = lo.dtype
+    k = len(lo)
+    U = sp.csr_matrix((np.ones(k, dtype=np.int8), hi, np.concatenate([[0], np.cumsum(np.bincount(lo, minlength=n))]).astype(it)),
+                      shape=(n, n))
+    L = U.T.tocsr()  # lower part, rows sorted (a counting sort)
+    du, dl = np.diff(U.indptr), np.diff(L.indptr)
+    indptr = np.zeros(n + 1, dtype=it)
+    np.cumsum(du + dl + 1, out=indptr[1:])
+    start = indptr[:-1]
+    indices = np.empty(2 * k + n, dtype=it)
+    indices[start + dl] = np.arange(n, dtype=it)
+    offl = np.repeat(start - L.indptr[:-1], dl)
+    indices[np.arange(k, dtype=it) + offl] = L.indices
+    offu = np.repeat(start + dl + 1 - U.indptr[:-1], du)
+    indices[np.arange(k, dtype=it) + offu] = hi
+    return sp.csr_matrix((np.ones(2 * k + n, dtype=dtype), indices, indptr), shape=(n, n))
+
+
+def star_sums(Fr, lo, hi, n, rings, X):
+    """``face_star(F, n, rings) @ X`` for (m, k) face values X, as a (k, n) array.
+
+    rings=1: the incident faces, by ``np.bincount``. Otherwise the
+    (rings-1)-ring of every vertex from the unique edges ``lo, hi``, then the
+    faces touching it (boolean sparse products, int8), then one sparse product.
+    """
+    m = len(X)
+    Fr = Fr.ravel()
+    if rings == 1:
+        out = np.empty((X.shape[1], n))
+        for k in range(X.shape[1]):  # weights face-major, as F.ravel()
+            out[k] = np.bincount(Fr, weights=np.repeat(X[:, k], 3), minlength=n)
+        return out
+    it = lo.dtype
+    R1 = ring1_pattern(lo, hi, n, np.int32)  # int32: products count paths, which overflow int8 at valence 255
+    Rk = R1
+    for _ in range(rings - 2):
+        Rk = Rk @ R1
+        Rk.data[:] = 1
+    # the (m, n) face-vertex matrix is CSR as it stands; the star's transpose (face f: the
+    # vertices whose ring f touches) is its boolean product with the ring pattern
+    FV = sp.csr_matrix((np.ones(3 * m, dtype=np.int8), Fr.astype(it), np.arange(0, 3 * m + 1, 3, dtype=it)), shape=(m, n))
+    ST = FV @ Rk
+    ST = sp.csr_matrix((np.ones(ST.nnz), ST.indices, ST.indptr), shape=ST.shape)
+    return np.ascontiguousarray((ST.T @ X).T)

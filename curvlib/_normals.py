@@ -22,7 +22,8 @@ only degenerate faces, or normals that cancel) gets the zero vector.
 
 Two entry points: :func:`corner_weights`, the per-corner weights of one block
 of faces, for fused kernels that run their own face-block loop, and
-:func:`vertex_normals_cm`, the whole-mesh (3, n) normals.
+:func:`vertex_normals_cm`, the whole-mesh (3, n) normals. The unit face
+normals ``c / |c|`` (:func:`unit_face_normals`) live here too.
 """
 
 import numpy as np
@@ -92,6 +93,24 @@ def corner_weights(e, l2, cn, ok, weighting, cos=None):
     return w
 
 
+def unit_face_normals(VT, FT):
+    """(3, m) unit face normals ``c / |c|`` (0 on degenerate faces) and the (m,) doubled areas ``|c|``."""
+    m = FT.shape[1]
+    nfT = np.empty((3, m))
+    cn0 = np.empty(m)
+    for s in blocks(m, BLOCK):
+        _, _, c, cn, ok = face_block(VT, FT, s)
+        _unit_block(c, cn, ok, nfT, cn0, s)
+    return nfT, cn0
+
+
+def _unit_block(c, cn, ok, nfT, cn0, s):
+    cn0[s] = cn
+    scn = np.where(ok, cn, 1.0)
+    for k in range(3):
+        nfT[k, s] = np.where(ok, c[k], 0.0) / scn
+
+
 def normalise(N, total):
     """Scale the (3, n) sums N to unit length in place; 0 where ``|N| <= NORMAL_CANCEL * total``."""
     norm = np.sqrt(dot(N, N))
@@ -121,10 +140,7 @@ def vertex_normals_cm(VT, FT, n, weighting="area", faces=False):
         e, l2, c, cn, ok = face_block(VT, FT, s)
         w = corner_weights(e, l2, cn, ok, weighting)
         if faces:
-            cn0[s] = cn
-            scn = np.where(ok, cn, 1.0)
-            for k in range(3):
-                nfT[k, s] = np.where(ok, c[k], 0.0) / scn
+            _unit_block(c, cn, ok, nfT, cn0, s)
         if per_face:
             for k in range(3):
                 np.multiply(w[0], c[k], out=W[k, s])

@@ -3,7 +3,7 @@
 import numpy as np
 
 from .check_mesh import MeshError, _check_face_array
-from .edges import _edge_counts
+from ._halfedge import edge_counts
 
 __all__ = ["boundary_vertices", "boundary_edge_count"]
 
@@ -36,7 +36,7 @@ def boundary_edge_count(F, n):
         raise MeshError(f"F references vertex {int(F[f].max())} (face {f}: {F[f].tolist()}), but n = {n} vertices")
     if F.size == 0:
         return np.zeros(n, dtype=np.int64)
-    E, count, _ = _edge_counts(F.astype(np.int64, copy=False))
+    E, count, _ = edge_counts(F.astype(np.int64, copy=False))
     E = E[count == 1]
     return np.bincount(E.ravel(), minlength=n).astype(np.int64)
 

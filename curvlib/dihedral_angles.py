@@ -3,10 +3,10 @@
 import numpy as np
 
 from .check_mesh import check_mesh, _mesh_arg
+from ._halfedge import edge_face_pairs
 from .edges import edges
 from ._corners import corners
 from .face_normals import _face_normals
-from .orientation_consistent import _edge_face_pairs
 
 __all__ = ["dihedral_angles"]
 
@@ -61,7 +61,7 @@ def dihedral_angles(V, F=None):
 
 def _dihedral_angles(V, F, topo, N):
     """:func:`dihedral_angles` of a checked mesh from its :func:`edges` and face normals."""
-    edge, f1, i1, f2, _, same = _edge_face_pairs(F, topo)
+    edge, f1, i1, f2, _, same = edge_face_pairs(F, topo)
     tail, head = F[f1, (i1 + 1) % 3], F[f1, (i1 + 2) % 3]
     d = V[head] - V[tail]  # the edge as face f1 traverses it
     n1, n2 = N[f1], N[f2]

@@ -3,14 +3,13 @@
 import numpy as np
 
 from ._corners import corners, dot3
-from .check_mesh import check_mesh, _mesh_arg, MeshError, _some
+from .check_mesh import check_mesh, _mesh_arg, MeshError
 from ._dihedral_h import dihedral_hint
 from .cotan_laplacian import _area_gradient, _corner_cotangents
-from .edges import _edge_counts
-from .orientation_consistent import misoriented_edges
+from ._halfedge import check_oriented, edge_counts
 from ._areas import check_area, dual_areas
 from .vertex_areas import _referenced_with_area
-from .vertex_normals import _vertex_normals
+from ._normals import vertex_normals_cm
 
 __all__ = ["mean_curvature", "MEAN_CURVATURE_METHODS"]
 
@@ -116,28 +115,15 @@ def mean_curvature(V, F=None, *, method="cotan", integrated=False, area="mixed")
     V, F = check_mesh(*_mesh_arg(V, F))
     if not integrated:
         area = check_area(area)
-    return _mean_curvature(V, F, method, integrated, area, corners(V, F), _edge_counts(F))
-
-
-def _check_oriented(F, counts):
-    """Raise the MeshError for inconsistently oriented faces, from ``_edge_counts(F)``."""
-    _, count, forward = counts
-    if ((count == 2) & (forward != 1)).any():  # misoriented: both half-edges the same way
-        bad = misoriented_edges(F)
-        raise MeshError(
-            f"the faces are not consistently oriented: {len(bad.edge)} edge(s) are traversed in the same "
-            f"direction by both their faces, e.g. edge {bad.E[0].tolist()} of faces {bad.faces[0].tolist()} "
-            f"(faces {_some(np.unique(bad.faces))}); mean curvature has no sign there. "
-            "Fix with F = curvlib.oriented_faces(F, V)"
-        )
+    return _mean_curvature(V, F, method, integrated, area, corners(V, F), edge_counts(F))
 
 
 def _mean_curvature(V, F, method, integrated, area, c, counts):
-    """:func:`mean_curvature` of a checked mesh from shared corners and ``_edge_counts``."""
-    _check_oriented(F, counts)
+    """:func:`mean_curvature` of a checked mesh from shared corners and ``edge_counts``."""
+    check_oriented(F, counts)
     n = len(V)
     if method == "cotan":
-        N = _vertex_normals(c, F, n, "max")
+        N = vertex_normals_cm(np.ascontiguousarray(V.T), np.ascontiguousarray(F.T), n, "max").T
         cot, _ = _corner_cotangents(c)
         Hint = 0.5 * dot3(_area_gradient(cot, c, F, n).T, N.T)
     else:

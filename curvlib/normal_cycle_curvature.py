@@ -2,7 +2,8 @@
 
 import numpy as np
 
-from ._ncycle_core import face_normals_and_area_normals, face_tensors, halfedge_twins, star_sums
+from ._halfedge import twins
+from ._ncycle_core import face_normals_and_area_normals, face_tensors, star_sums
 from ._neighbourhoods import ball_face_sums, check_rings_or_radius
 from ._rusink_core import _dot
 from ._tensor_frames import _tangent_frames_cm, check_rings, principal_from_tensor, result
@@ -99,7 +100,7 @@ def normal_cycle_curvature(V, F=None, *, rings=None, radius=None):
     n = len(V)
     # blocked per-face kernels on half-edges, see _ncycle_core
     VT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(F.T)
-    twin, lo, hi = halfedge_twins(FT, n)
+    twin, lo, hi = twins(FT, n)
     nfT, cn0, NT = face_normals_and_area_normals(VT, FT, n)
     Tf = face_tensors(VT, FT, nfT, cn0, twin)     # (m, 7): each face's tensor share (6) and area
     if radius is None:

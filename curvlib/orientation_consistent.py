@@ -5,7 +5,8 @@ from typing import NamedTuple
 import numpy as np
 
 from .check_mesh import _check_face_array
-from .edges import _stable_order, edges
+from ._halfedge import edge_face_pairs
+from .edges import edges
 
 __all__ = ["orientation_consistent", "misoriented_edges", "MisorientedEdges"]
 
@@ -19,27 +20,6 @@ class MisorientedEdges(NamedTuple):
     """(k, 2) int64: their end vertices, ``E[:, 0] < E[:, 1]``."""
     faces: np.ndarray
     """(k, 2) int64: the two faces that traverse each edge in the same direction."""
-
-
-def _edge_face_pairs(F, topo=None):
-    """For every manifold edge (used by exactly two faces): its two half-edges.
-
-    Returns ``(edge, f1, i1, f2, i2, same)``: edge index into ``topo.E``; the
-    faces and corners (the half-edge of face f opposite corner i runs from
-    ``F[f, i+1]`` to ``F[f, i+2]``), ``f1 < f2``; and whether both faces
-    traverse the edge in the same direction (misoriented).
-    """
-    F = np.asarray(F, dtype=np.int64)
-    topo = edges(F) if topo is None else topo
-    fe = topo.face_edge.ravel()
-    order = _stable_order(fe, len(topo.E))  # half-edges grouped by edge, faces ascending
-    start = np.cumsum(topo.count) - topo.count
-    edge = np.flatnonzero(topo.count == 2)
-    h1, h2 = order[start[edge]], order[start[edge] + 1]
-    f1, i1, f2, i2 = h1 // 3, h1 % 3, h2 // 3, h2 % 3
-    tail1 = F[f1, (i1 + 1) % 3]
-    tail2 = F[f2, (i2 + 1) % 3]
-    return edge, f1, i1, f2, i2, tail1 == tail2
 
 
 def misoriented_edges(F):
@@ -77,7 +57,7 @@ def misoriented_edges(F):
     """
     F = _check_face_array(F)
     topo = edges(F)
-    edge, f1, _, f2, _, same = _edge_face_pairs(F, topo)
+    edge, f1, _, f2, _, same = edge_face_pairs(F, topo)
     e = edge[same]
     return MisorientedEdges(e, topo.E[e], np.stack([f1[same], f2[same]], axis=1))
 

@@ -5,8 +5,8 @@ import scipy.sparse as sp
 from scipy.sparse import csgraph
 
 from .check_mesh import _check_face_array, check_mesh
+from ._halfedge import edge_face_pairs
 from .edges import edges
-from .orientation_consistent import _edge_face_pairs
 
 __all__ = ["oriented_faces"]
 
@@ -63,7 +63,7 @@ def oriented_faces(F, V=None):
         F = _check_face_array(F)
     m = len(F)
     topo = edges(F)
-    _, f1, _, f2, _, same = _edge_face_pairs(F, topo)
+    _, f1, _, f2, _, same = edge_face_pairs(F, topo)
     # face adjacency; data = 1 (consistent) or 2 (one of the two must flip)
     A = sp.coo_matrix((same + 1.0, (f1, f2)), shape=(m, m)).tocsr()
     A.sum_duplicates()

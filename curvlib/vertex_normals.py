@@ -2,8 +2,6 @@
 
 import numpy as np
 
-from ._corners import corner_sum, dot3
-from ._degenerate import degenerate_faces
 from ._normals import vertex_normals_cm
 from .check_mesh import MeshError, check_mesh, _mesh_arg
 
@@ -80,38 +78,22 @@ def vertex_normals(V, F=None, weighting="area"):
     return np.ascontiguousarray(NT.T)
 
 
-def _vertex_normals(cs, F, n, weighting):
-    """:func:`vertex_normals` of a checked mesh from precomputed corners (weighting checked).
 
-    Kept only until its two importers (mean_curvature, face_second_fundamental_forms) call
-    :func:`curvlib._normals.vertex_normals_cm`; then deleted.
+def _vertex_normals(cs, F, n, weighting):
+    """Transition shim, deleted once face_second_fundamental_forms calls ``_normals.vertex_normals_cm``.
+
+    (n, 3) :func:`vertex_normals` from the corners of :mod:`curvlib._corners`
+    (``a_i`` = edge i -> i+1, so ``e_{i+2} = a_i``), through the one kernel's
+    block function.
     """
-    cross_norm = cs.cross_norm[0]
-    a2 = cs.a2
-    ok = ~degenerate_faces(cross_norm, a2.T)
-    c = cs.cross  # (3, 3, m): the same face normal (2 A n) at each corner
-    if not ok.all():
-        c = c.copy()
-        c[:, :, ~ok] = 0.0
-    if weighting == "area":
-        W = c
-    else:
-        safe = np.where(ok, cross_norm, 1.0)
-        unit = c / safe
-        if weighting == "uniform":
-            W = unit
-        elif weighting == "angle":
-            theta = np.arctan2(cross_norm, cs.dot)
-            W = unit * theta
-        else:  # max
-            b2 = a2[[2, 0, 1]]  # |b_i|^2 = |edge (i, i+2)|^2 = a2 of corner i+2
-            W = c / np.where(ok, a2 * b2, 1.0)
-    N = np.empty((n, 3))
-    for k in range(3):
-        N[:, k] = corner_sum(cs, W[k], n)
-    total = corner_sum(cs, np.sqrt(dot3(W, W)), n)
-    norm = np.sqrt(dot3(N.T, N.T))
-    good = norm > 1e-14 * total
-    out = np.zeros_like(N)
-    out[good] = N[good] / norm[good, None]
-    return out
+    from ._normals import corner_weights, normalise
+    from . import _tol
+
+    e = tuple(cs.a[:, (i + 1) % 3] for i in range(3))
+    l2 = [cs.a2[(i + 1) % 3] for i in range(3)]
+    c = tuple(cs.cross[k, 0] for k in range(3))
+    cn = cs.cross_norm[0]
+    ok = ~_tol.degenerate(cn, cs.a2.max(axis=0))
+    w = corner_weights(e, l2, cn, ok, weighting)
+    N = np.stack([np.bincount(cs.f, weights=(w * c[k]).ravel(), minlength=n) for k in range(3)])
+    return np.ascontiguousarray(normalise(N, np.bincount(cs.f, weights=(w * cn).ravel(), minlength=n)).T)

@@ -79,12 +79,12 @@ def test_half_edges_equal_the_edge_formulas(rings):
 
 
 def test_halfedge_twins():
-    from curvlib._ncycle_core import halfedge_twins
+    from curvlib._halfedge import twins
     from curvlib.orientation_consistent import misoriented_edges
 
     for _name, V, F in awkward_meshes():
         m = len(F)
-        twin, lo, hi = halfedge_twins(np.ascontiguousarray(F.T), len(V))
+        twin, lo, hi = twins(np.ascontiguousarray(F.T), len(V))
         topo = curvlib.edges(F)
         np.testing.assert_array_equal(np.c_[lo, hi], topo.E)
         f = np.broadcast_to(np.arange(m), (3, m))
