@@ -31,42 +31,6 @@ def _blocks(m):  # for the kernels that still import it (until they use _cm.bloc
     return blocks(m, BLOCK)
 
 
-def max_normals(VT, FT, n):
-    """``vertex_normals(V, F, "max")`` (unit rows, zero where undefined) as a (3, n) array.
-
-    `VT` (3, n) float64 and `FT` (3, m) int64 are the transposed, contiguous
-    vertices and faces. Max's weight of corner i is the face's cross product
-    (one per face: ``(v1 - v0) x (v2 - v0)``, equal at the three corners up
-    to rounding) over the squared lengths of the two edges at i.
-    """
-    m = FT.shape[1]
-    W = np.empty((4, 3, m))  # x, y, z, |.| of every corner's weighted normal, corner-major
-    for s in blocks(m, BLOCK):
-        e = edges(VT, FT, s)
-        l2 = [dot(x, x) for x in e]                      # |e0|^2, |e1|^2, |e2|^2
-        c = cross(e[1], e[2])                            # corner 0: (v1 - v0) x (v2 - v0)
-        cn = np.sqrt(dot(c, c))
-        ok = ~_tol.degenerate(cn, np.maximum(np.maximum(l2[0], l2[1]), l2[2]))
-        c = [np.where(ok, x, 0.0) for x in c]
-        cn = np.where(ok, cn, 0.0)
-        for i in range(3):
-            # |a_i|^2 |b_i|^2 = |e_{i+2}|^2 |e_{i+1}|^2 (1 on degenerate faces, whose c is 0)
-            d = np.where(ok, l2[(i + 2) % 3] * l2[(i + 1) % 3], 1.0)
-            for k in range(3):
-                np.divide(c[k], d, out=W[k, i, s])
-            np.divide(cn, d, out=W[3, i, s])
-    f = FT.ravel()
-    N = np.empty((3, n))
-    for k in range(3):
-        N[k] = np.bincount(f, weights=W[k].ravel(), minlength=n)
-    total = np.bincount(f, weights=W[3].ravel(), minlength=n)
-    norm = np.sqrt(dot(N, N))
-    good = norm > _tol.NORMAL_CANCEL * total
-    N /= np.where(good, norm, 1.0)
-    N[:, ~good] = 0.0
-    return N
-
-
 def face_forms_block(VT, NT, FT, s, typeset=False):
     """Face frames and second fundamental forms of the faces in block s.
 

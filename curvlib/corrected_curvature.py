@@ -4,7 +4,8 @@ import numpy as np
 
 from ._neighbourhoods import ball_face_sums, check_rings_or_radius, star_sums
 from ._cm import dot
-from ._rusink_core import corrected_measures, max_normals
+from ._normals import vertex_normals_cm
+from ._rusink_core import corrected_measures
 from ._tensor_frames import (Curvature, check_normals, check_rings, principal_from_tensor, result,
                              tangent_frames_cm)
 from .check_mesh import check_mesh, _mesh_arg, MeshError
@@ -146,7 +147,7 @@ def corrected_curvature(V, F=None, *, rings=None, radius=None, normals=None, hk=
     V, F = check_mesh(*_mesh_arg(V, F))
     n = len(V)
     VT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(F.T)
-    UT = max_normals(VT, FT, n) if normals is None else np.ascontiguousarray(check_normals(normals, n).T)
+    UT = vertex_normals_cm(VT, FT, n, "max") if normals is None else np.ascontiguousarray(check_normals(normals, n).T)
     X = corrected_measures(VT, FT, UT)
     if radius is not None:   # the faces touching each vertex's ball (as normal_cycle_curvature)
         S = ball_face_sums(V, F, radius, X.T)

@@ -9,8 +9,7 @@ from ._cm import blocks
 from ._rusink_core import face_forms_block
 from ._tensor_frames import check_normals
 from .check_mesh import check_mesh, _mesh_arg
-from ._corners import corners
-from .vertex_normals import _vertex_normals
+from ._normals import vertex_normals_cm
 
 __all__ = ["face_second_fundamental_forms", "FaceSecondFundamentalForms"]
 
@@ -95,7 +94,10 @@ def face_second_fundamental_forms(V, F=None, *, normals=None, _typeset=False):
     True
     """
     V, F = check_mesh(*_mesh_arg(V, F))
-    N = _vertex_normals(corners(V, F), F, len(V), "max") if normals is None else check_normals(normals, len(V))
+    if normals is None:
+        N = vertex_normals_cm(np.ascontiguousarray(V.T), np.ascontiguousarray(F.T), len(V), "max").T
+    else:
+        N = check_normals(normals, len(V))
     e, f, g, T, B, _, ok = _solve_face_forms(V, F, N, typeset=_typeset)
     II = np.stack([np.stack([e, f], axis=1), np.stack([f, g], axis=1)], axis=1)
     II[~ok] = np.nan

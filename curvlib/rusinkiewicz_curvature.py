@@ -4,7 +4,8 @@ import numpy as np
 
 from ._degenerate import degenerate_faces
 from ._cm import dot
-from ._rusink_core import max_normals, rusinkiewicz_tensors
+from ._normals import vertex_normals_cm
+from ._rusink_core import rusinkiewicz_tensors
 from ._tensor_frames import check_normals, principal_from_tensor, result, tangent_frames_cm
 from ._areas import check_area, corner_area_array
 from .check_mesh import check_mesh, _mesh_arg
@@ -120,7 +121,7 @@ def rusinkiewicz_curvature(V, F=None, *, normals=None, area="mixed", _typeset=Fa
     n = len(V)
     # blocked per-face kernels on the transposed (coordinate-major) arrays, see _rusink_core
     VT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(F.T)
-    NT = max_normals(VT, FT, n) if normals is None else np.ascontiguousarray(check_normals(normals, n).T)
+    NT = vertex_normals_cm(VT, FT, n, "max") if normals is None else np.ascontiguousarray(check_normals(normals, n).T)
     T1T, T2T = tangent_frames_cm(NT)
     if area in ("voronoi", "circumcentric"):   # a precomputed (m, 3) corner-area array
         Cvor = corner_area_array(V, F, area)

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from ._ncycle_core import face_normals_and_area_normals
+from ._normals import vertex_normals_cm
 from ._cm import dot
 from ._rusink_core import taubin_sums
 from ._tensor_frames import principal_from_tensor, result, tangent_frames_cm
@@ -78,7 +78,7 @@ def taubin_curvature(V, F=None):
     V, F = check_mesh(*_mesh_arg(V, F))
     n = len(V)
     VT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(F.T)
-    _, dbl, NT = face_normals_and_area_normals(VT, FT, n)  # twice the face areas; area-weighted normals
+    NT, _, dbl = vertex_normals_cm(VT, FT, n, "area", faces=True)  # area-weighted normals; twice the face areas
     T1T, T2T = tangent_frames_cm(NT)
     total, a, b, c = taubin_sums(VT, FT, NT, T1T, T2T, dbl)
     valid = (total > 0) & (dot(NT, NT) > 0.25)
