@@ -1,8 +1,6 @@
 """Blocked, vectorised kernels of :func:`curvlib.quadric_curvature` (private).
 
-The k-ring neighbourhoods are powers (as 0/1 patterns) of the sparse
-face-sharing relation ``VF VF^T`` (no separate adjacency, no index sort).
-The fit visits the vertices grouped by neighbourhood size: a block of
+The k-ring neighbourhoods come from :mod:`curvlib._neighbourhoods`. The fit visits the vertices grouped by neighbourhood size: a block of
 vertices with (nearly) the same count is laid out as a padded ``(K, nb)``
 table of neighbour indices, padded with the vertex itself (a zero offset, so
 the padding adds exact zeros to every sum); the 17 distinct moments of the
@@ -15,7 +13,6 @@ decided from its LDL^T factorisation where bounds suffice (see
 """
 
 import numpy as np
-import scipy.sparse as sp
 
 from . import _tol
 
@@ -83,27 +80,6 @@ def angle_normals(V, F, normals=True):
     N *= np.where(good, 1.0 / np.where(good, norm, 1.0), 0.0)
     out = np.ascontiguousarray(N.T)
     return out, h
-
-
-def face_sharing(F, n):
-    """(n, n) CSR int32 pattern of ``VF VF^T``: i ~ j iff a face holds both (i ~ i iff i is referenced).
-
-    For a triangle mesh this is the adjacency plus the identity on the
-    referenced vertices. Indices are not sorted (nothing here needs it).
-    """
-    m = len(F)
-    VFt = sp.csr_matrix((np.ones(3 * m, dtype=np.int32), F.ravel(), np.arange(0, 3 * m + 1, 3)), shape=(m, n))
-    S = (VFt.T.tocsr() @ VFt).tocsr()
-    S.data[:] = 1
-    return S
-
-
-def grow(R, step, times):
-    """`R` grown by `times` rings: ``R step^times`` as a pattern (data reset to 1 each product, no overflow)."""
-    for _ in range(times):
-        R = (R @ step).tocsr()
-        R.data[:] = 1
-    return R
 
 
 class _Workspace:

@@ -3,8 +3,8 @@
 import numpy as np
 
 from ._jet_fit import DEGREES, fit_all, layout
-from ._neighbourhoods import ball_pattern, check_rings_or_radius
-from ._quadric_fit import angle_normals, face_sharing, grow
+from ._neighbourhoods import ball_pattern, check_rings_or_radius, grow, one_ring
+from ._quadric_fit import angle_normals
 from .quadric_curvature import check_interpolate
 from ._tensor_frames import check_normals, check_rings, principal_from_tensor, result, tangent_frames
 from .check_mesh import check_mesh, _mesh_arg, MeshError
@@ -169,7 +169,7 @@ def jet_curvature(V, F=None, *, rings=None, degree=3, normals=None, radius=None,
         N = angle_normals(V, F)[0]
     T1, T2 = tangent_frames(N)
     need = layout(degree)["n"] + 1      # neighbours needed: the unknowns and one spare
-    step = face_sharing(F, n)
+    step = one_ring(F, n)
     if radius is None:
         R = grow(step, step, rings - 1)
     else:   # the ball about each referenced vertex

@@ -3,8 +3,8 @@
 import numpy as np
 
 from ._halfedge import twins
-from ._ncycle_core import face_normals_and_area_normals, face_tensors, star_sums
-from ._neighbourhoods import ball_face_sums, check_rings_or_radius
+from ._ncycle_core import face_normals_and_area_normals, face_tensors
+from ._neighbourhoods import ball_face_sums, check_rings_or_radius, star_sums
 from ._rusink_core import _dot
 from ._tensor_frames import _tangent_frames_cm, check_rings, principal_from_tensor, result
 from .check_mesh import check_mesh, _mesh_arg
@@ -104,7 +104,7 @@ def normal_cycle_curvature(V, F=None, *, rings=None, radius=None):
     nfT, cn0, NT = face_normals_and_area_normals(VT, FT, n)
     Tf = face_tensors(VT, FT, nfT, cn0, twin)     # (m, 7): each face's tensor share (6) and area
     if radius is None:
-        S = star_sums(F, lo, hi, n, rings, Tf)    # (7, n): their sums over the neighbourhoods
+        S = star_sums(F, n, rings, Tf, edges=(lo, hi))    # (7, n): their sums over the neighbourhoods
     else:
         S = ball_face_sums(V, F, radius, Tf)
     Av = S[6]

@@ -2,8 +2,8 @@
 
 import numpy as np
 
-from ._neighbourhoods import ball_pattern, check_rings_or_radius
-from ._quadric_fit import angle_normals, face_sharing, fit_all, grow
+from ._neighbourhoods import ball_pattern, check_rings_or_radius, grow, one_ring
+from ._quadric_fit import angle_normals, fit_all
 from ._tensor_frames import check_normals, check_rings, principal_from_tensor, result, tangent_frames
 from .check_mesh import check_mesh, _mesh_arg, MeshError
 
@@ -138,7 +138,7 @@ def quadric_curvature(V, F=None, *, rings=None, normals=None, radius=None, inter
     if normals is not None:
         N = check_normals(normals, n)
     T1, T2 = tangent_frames(N)
-    step = face_sharing(F, n)
+    step = one_ring(F, n)
     if radius is None:
         R = grow(step, step, rings - 1)
     else:   # the ball about each referenced vertex

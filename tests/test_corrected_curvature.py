@@ -64,7 +64,8 @@ def test_blocked_measures_equal_the_plain_formulas(rings):
     """The blocked, coordinate-major measures (symmetrised anisotropic part only) summed per vertex
     equal the plain whole-array formulas of _face_measures summed through face_star, on a noisy
     sphere and an open cap (1e-12 relative; measured 1e-15)."""
-    from curvlib._tensor_frames import face_star, principal_from_tensor, tangent_frames
+    from curvlib._neighbourhoods import face_star
+    from curvlib._tensor_frames import principal_from_tensor, tangent_frames
 
     mod = sys.modules["curvlib.corrected_curvature"]     # the module (the name is the function)
     rng = np.random.default_rng(6)

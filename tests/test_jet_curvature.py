@@ -302,13 +302,14 @@ def test_singular_fits_near_a_grid_boundary_get_a_second_attempt(degree):
     x, y = np.meshgrid(np.linspace(0, 1, 7), np.linspace(0, 1, 7), indexing="ij")
     V = np.c_[x.ravel(), y.ravel(), np.zeros(49)]
     F = curvlib.shapes.grid_faces(7, 7, periodic_u=False, periodic_v=False)
-    from curvlib import _jet_fit, _quadric_fit
+    from curvlib import _jet_fit
+    from curvlib._neighbourhoods import grow, one_ring
 
     # the first attempt alone: rejected as singular at some vertices near the boundary
     n = len(V)
     N = np.tile([0.0, 0, 1], (n, 1))
     T1, T2 = curvlib._tensor_frames.tangent_frames(N)
-    R = _quadric_fit.grow(_quadric_fit.face_sharing(F, n), _quadric_fit.face_sharing(F, n), 1)
+    R = grow(one_ring(F, n), one_ring(F, n), 1)
     counts = np.diff(R.indptr)
     cand = np.flatnonzero(counts - 1 >= _jet_fit.layout(degree)["n"] + 1)
     _, valid = _jet_fit.fit_all(V, R.indptr[:-1].astype(np.intp), counts.astype(np.intp),

@@ -49,7 +49,8 @@ def test_rings():
 def _reference_normal_cycle(V, F, rings, star=None):
     """The tensor summed over unique edges with dihedral_angles and the sparse face star (or the
     given (n, m) `star`)."""
-    from curvlib._tensor_frames import face_star, principal_from_tensor, result, tangent_frames
+    from curvlib._neighbourhoods import face_star
+    from curvlib._tensor_frames import principal_from_tensor, result, tangent_frames
 
     n = len(V)
     topo = curvlib.edges(F)
@@ -106,21 +107,20 @@ def test_halfedge_twins():
 def test_rings_at_a_vertex_of_valence_255():
     """Ring neighbourhoods are sparse products that count paths: at a vertex of valence 255 a count
     reaches 256, which an 8-bit product wraps to 0 and drops. The centre of a 255-triangle fan must
-    keep itself and every rim vertex in its rings, in ring_matrix and in the normal cycle's ring sums."""
-    from curvlib._ncycle_core import star_sums
-    from curvlib._tensor_frames import face_star, ring_matrix
+    keep itself and every rim vertex in its rings, in ring_pattern and in the normal cycle's ring sums."""
+    from curvlib._neighbourhoods import face_star, ring_pattern, star_sums
 
     k = 255
     t = np.linspace(0, 2 * np.pi, k, endpoint=False)
     V = np.r_[[[0.0, 0.0, 0.3]], np.c_[np.cos(t), np.sin(t), np.zeros(k)]]
     F = np.array([[0, 1 + i, 1 + (i + 1) % k] for i in range(k)])
     for rings in (2, 3):
-        R = ring_matrix(F, len(V), rings)
+        R = ring_pattern(F, len(V), rings)
         assert R[0].nnz == k + 1 and R[0, 0] == 1
     Fc = curvlib.check_mesh(V, F)[1]
     E = curvlib.edges(Fc).E
     for rings in (2, 3):
-        got = star_sums(Fc, E[:, 0], E[:, 1], len(V), rings, np.ones((len(F), 1)))[0]
+        got = star_sums(Fc, len(V), rings, np.ones((len(F), 1)), edges=(E[:, 0], E[:, 1]))[0]
         want = np.asarray(face_star(Fc, len(V), rings).sum(axis=1)).ravel()
         assert got[0] == len(F) and np.array_equal(got, want)
 

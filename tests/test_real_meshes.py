@@ -29,7 +29,7 @@ def _mesh(name):
 
 def _corrected_undefined(V, F):
     """Vertices where corrected_curvature documents NaN: summed corrected area mu0 <= 0."""
-    from curvlib._tensor_frames import face_star
+    from curvlib._neighbourhoods import face_star
     from curvlib.corrected_curvature import _face_measures
 
     U = curvlib.vertex_normals(V, F, weighting="max")
