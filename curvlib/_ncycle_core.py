@@ -7,26 +7,53 @@ tensor, computed from its own edge vector and the normal of the face across
 angle). The dihedral angle seen from either face of an edge is the same
 number, so each face's share equals that of :func:`curvlib.dihedral_angles`
 on the unique edges. The per-face work runs on blocks of :data:`BLOCK` faces
-in the coordinate-major layout of :mod:`curvlib._cm`.
+in the coordinate-major layout of :mod:`curvlib._cm`; the face shares are
+summed over the neighbourhoods by :mod:`curvlib._neighbourhoods`.
 """
 
 import numpy as np
 
-from ._cm import blocks
-from ._halfedge import dihedral_block
+from ._cm import blocks, dot
+from ._halfedge import dihedral_block, twins
+from ._neighbourhoods import ball_face_sums, star_sums
 from ._normals import vertex_normals_cm
+from ._tensor_frames import principal_from_tensor, tangent_frames_cm
 
 BLOCK = 1 << 14
 """Faces per block of :func:`face_tensors`."""
 
 
-def face_normals_and_area_normals(VT, FT, n):
-    """Unit face normals (3, m) (0 on degenerate faces), twice the face areas (m,), and the
-    area-weighted unit vertex normals (3, n) of ``vertex_normals(V, F, "area")``, from
-    :func:`curvlib._normals.vertex_normals_cm` in one pass.
+def normal_cycle(V, F, rings, radius):
+    """``(kmin, kmax, dmin, dmax, valid)`` of :func:`curvlib.normal_cycle_curvature` on a checked mesh.
+
+    `rings` (checked) is used when `radius` is None. Steps: half-edge twins,
+    unit face normals and area-weighted vertex normals (one pass), each
+    face's share of the edge tensors and its area, their sums over the
+    neighbourhoods, then ``tr(T) I - T`` restricted to the vertex tangent
+    planes and its eigen-decomposition.
     """
+    n = len(V)
+    VT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(F.T)
+    twin, lo, hi = twins(FT, n)
     NT, nfT, cn0 = vertex_normals_cm(VT, FT, n, "area", faces=True)
-    return nfT, cn0, NT
+    Tf = face_tensors(VT, FT, nfT, cn0, twin)     # (m, 7): each face's tensor share (6) and area
+    if radius is None:
+        S = star_sums(F, n, rings, Tf, edges=(lo, hi))    # (7, n): their sums over the neighbourhoods
+    else:
+        S = ball_face_sums(V, F, radius, Tf)
+    Av = S[6]
+    valid = (Av > 0) & (np.sqrt(dot(NT, NT)) > 0.5)
+    Tv = S[:6] / np.where(valid, Av, 1.0)
+    T1, T2 = tangent_frames_cm(NT)
+    xx, xy, xz, yy, yz, zz = Tv
+    rows = ((xx, xy, xz), (xy, yy, yz), (xz, yz, zz))
+    MT1 = [r[0] * T1[0] + r[1] * T1[1] + r[2] * T1[2] for r in rows]
+    MT2 = [r[0] * T2[0] + r[1] * T2[1] + r[2] * T2[2] for r in rows]
+    a = dot(T1, MT1)
+    b = dot(T2, MT1)
+    c = dot(T2, MT2)
+    kmin, kmax, dmin, dmax = principal_from_tensor(c, -b, a, T1.T, T2.T)   # tr(T) I - T
+    return kmin, kmax, dmin, dmax, valid
 
 
 def face_tensors(VT, FT, nfT, cn0, twin):

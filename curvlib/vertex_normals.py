@@ -14,6 +14,10 @@ VERTEX_NORMAL_WEIGHTINGS = ("area", "angle", "max", "uniform")
 def vertex_normals(V, F=None, weighting="area"):
     """Unit normal at every vertex: a weighted average of the incident face normals.
 
+    The normal at vertex i is ``N_i / |N_i|`` with ``N_i = sum_f w_{f,i} n_f``,
+    summed over the faces f at i, with unit face normals ``n_f`` and the
+    corner weights ``w_{f,i}`` of `weighting`.
+
     Parameters
     ----------
     V : (n, 3) float array
@@ -51,7 +55,8 @@ def vertex_normals(V, F=None, weighting="area"):
 
     Notes
     -----
-    At a boundary vertex the average is over the faces there are (one-sided).
+    The kernel is :mod:`curvlib._normals` (one cross product per face, in
+    blocks of faces), which the curvature estimators share. At a boundary vertex the average is over the faces there are (one-sided).
     On an inconsistently oriented mesh (see :func:`orientation_consistent`)
     the face normals disagree and their average means nothing; orient the
     faces first with :func:`oriented_faces`.
@@ -78,22 +83,3 @@ def vertex_normals(V, F=None, weighting="area"):
     return np.ascontiguousarray(NT.T)
 
 
-
-def _vertex_normals(cs, F, n, weighting):
-    """Transition shim, deleted once face_second_fundamental_forms calls ``_normals.vertex_normals_cm``.
-
-    (n, 3) :func:`vertex_normals` from the corners of :mod:`curvlib._corners`
-    (``a_i`` = edge i -> i+1, so ``e_{i+2} = a_i``), through the one kernel's
-    block function.
-    """
-    from ._normals import corner_weights, normalise
-    from . import _tol
-
-    e = tuple(cs.a[:, (i + 1) % 3] for i in range(3))
-    l2 = [cs.a2[(i + 1) % 3] for i in range(3)]
-    c = tuple(cs.cross[k, 0] for k in range(3))
-    cn = cs.cross_norm[0]
-    ok = ~_tol.degenerate(cn, cs.a2.max(axis=0))
-    w = corner_weights(e, l2, cn, ok, weighting)
-    N = np.stack([np.bincount(cs.f, weights=(w * c[k]).ravel(), minlength=n) for k in range(3)])
-    return np.ascontiguousarray(normalise(N, np.bincount(cs.f, weights=(w * cn).ravel(), minlength=n)).T)
