@@ -318,10 +318,10 @@ def _one(args, path, V, F, out, report, stages, blank=False):
     m = manifold(F, len(V))
     if not m.is_manifold:
         excess = int((m.edge_faces - 2).sum())
-        from .check_mesh import _count
+        from ._validate import count
 
-        say(f"non-manifold  {_count(len(m.edges), 'edge')} used by more than two faces, "
-            f"{_count(len(m.vertices), 'vertex', 'vertices')} whose faces are not one fan (curvlib.manifold lists them)")
+        say(f"non-manifold  {count(len(m.edges), 'edge')} used by more than two faces, "
+            f"{count(len(m.vertices), 'vertex', 'vertices')} whose faces are not one fan (curvlib.manifold lists them)")
         if excess:
             say(f"              the identity holds on manifold meshes only: each edge with c faces shifts the "
                 f"sum by -(c - 2) pi, here -{excess} pi = {-np.pi * excess:.6g}; difference after that "

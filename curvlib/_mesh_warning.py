@@ -31,7 +31,7 @@ def soup_fraction(V, F):
     Only called when :func:`warn_if_soup`'s constant-time precheck fires.
     """
     from .edges import edges
-    from .merge_vertices import _exact_groups
+    from ._welding import exact_groups
 
     et = edges(F)
     if len(et.count) == 0:
@@ -41,7 +41,7 @@ def soup_fraction(V, F):
     ends = np.unique(et.E[bnd].ravel())
     if len(ends) == 0:
         return frac, 0.0
-    rep, _ = _exact_groups(np.asarray(V, dtype=np.float64))
+    rep, _ = exact_groups(np.asarray(V, dtype=np.float64))
     twins = np.bincount(rep, minlength=len(V))[rep] > 1
     return frac, float(twins[ends].mean())
 

@@ -7,7 +7,8 @@ import numpy as np
 
 from ._polygons import drop_repeated_corners, triangulate_polygons
 from ._warnings import MeshWarning
-from .check_mesh import MeshError, _check_vertices, check_mesh
+from ._validate import check_vertices
+from .check_mesh import MeshError, check_mesh
 
 __all__ = ["as_mesh"]
 
@@ -112,7 +113,7 @@ def _from_polygons(V, F, what, clean, merge):
             raise MeshError(f"{what}: polygons must hold integer vertex indices; got dtype {flat.dtype}")
     else:
         return _clean_triangles(V, F, what, clean, merge) if (clean or merge) else check_mesh(V, F)
-    V = _check_vertices(V)
+    V = check_vertices(V)
     flat = np.asarray(flat, dtype=np.int64)
     bad = np.flatnonzero((flat < 0) | (flat >= len(V)))
     if bad.size:
@@ -128,7 +129,7 @@ def _clean_triangles(V, F, what, clean, merge):
     arr = np.asarray(F)
     if arr.ndim != 2 or arr.shape[1] != 3 or not np.issubdtype(arr.dtype, np.integer) or arr.size == 0:
         return check_mesh(V, F)   # its message
-    V = _check_vertices(V)
+    V = check_vertices(V)
     if arr.min() < 0 or arr.max() >= len(V):
         return check_mesh(V, arr)
     return _finish(V, arr.ravel().astype(np.int64), np.full(len(arr), 3), what, clean, merge)
@@ -137,9 +138,9 @@ def _clean_triangles(V, F, what, clean, merge):
 def _finish(V, flat, counts, what, clean, merge):
     """Weld (`merge`), drop faces repeating a vertex with a warning (`clean`), triangulate, validate."""
     if merge:
-        from .merge_vertices import _exact_groups, _renumber
+        from ._welding import exact_groups, renumber
 
-        vmap, keep = _renumber(_exact_groups(V)[0])
+        vmap, keep = renumber(exact_groups(V)[0])
         if len(keep) < len(V):
             V, flat = V[keep], vmap[flat]
     if clean:
@@ -170,5 +171,5 @@ def _from_pyvista(mesh, merge):
         polys = mesh.GetPolys()
         flat = vtk_to_numpy(polys.GetConnectivityArray())
         counts = np.diff(vtk_to_numpy(polys.GetOffsetsArray()))
-    return _finish(_check_vertices(np.asarray(mesh.points, dtype=np.float64)), np.asarray(flat, np.int64),
+    return _finish(check_vertices(np.asarray(mesh.points, dtype=np.float64)), np.asarray(flat, np.int64),
                    np.asarray(counts, np.int64), "pyvista.PolyData", True, merge)

@@ -4,7 +4,8 @@ import numpy as np
 
 from .boundary_vertices import boundary_edge_count
 from ._corners import corners
-from .check_mesh import check_mesh, _mesh_arg
+from ._validate import mesh_arg
+from .check_mesh import check_mesh
 from .internal_angles import _internal_angles
 
 __all__ = ["boundary_geodesic_curvature"]
@@ -54,7 +55,7 @@ def boundary_geodesic_curvature(V, F=None):
     >>> (curvlib.boundary_geodesic_curvature(V, F) / (np.pi / 2)).round(12)
     array([1., 1., 1., 1.])
     """
-    V, F = check_mesh(*_mesh_arg(V, F))
+    V, F = check_mesh(*mesh_arg(V, F))
     n = len(V)
     theta = np.bincount(F.ravel(), weights=_internal_angles(corners(V, F)).T.ravel(), minlength=n)
     b = boundary_edge_count(F, n)

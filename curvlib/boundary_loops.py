@@ -2,7 +2,8 @@
 
 import numpy as np
 
-from .check_mesh import MeshError, _some
+from ._validate import some
+from .check_mesh import MeshError
 from .edges import edges
 
 __all__ = ["boundary_loops"]
@@ -56,7 +57,7 @@ def boundary_loops(F):
     bad = np.flatnonzero((out_deg > 1) | (in_deg > 1) | (out_deg != in_deg))
     if len(bad):
         raise MeshError(
-            f"boundary edges do not form simple loops at vertices {_some(bad)}: "
+            f"boundary edges do not form simple loops at vertices {some(bad)}: "
             "several boundary curves meet there, or the faces are inconsistently oriented"
         )
     nxt = np.full(n, -1, dtype=np.int64)

@@ -4,7 +4,9 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .check_mesh import MeshError, _check_face_array, _check_vertices
+from . import _tol
+from ._validate import check_face_array, check_vertices
+from .check_mesh import MeshError
 
 __all__ = ["clean_mesh", "CleanMesh"]
 
@@ -78,8 +80,8 @@ def clean_mesh(V, F, *, merge=True, tol=0.0, drop_repeated=True, drop_zero_area=
     """
     from .merge_vertices import merge_vertices
 
-    V = _check_vertices(V)
-    F = _check_face_array(F)
+    V = check_vertices(V)
+    F = check_face_array(F)
     n = len(V)
     if len(F) and F.max() >= n:
         f = int(np.flatnonzero((F >= n).any(axis=1))[0])
@@ -94,12 +96,10 @@ def clean_mesh(V, F, *, merge=True, tol=0.0, drop_repeated=True, drop_zero_area=
         F, kept = F[ok], kept[ok]
         steps.append(("repeat a vertex", int((~ok).sum())))
     if drop_zero_area and len(F):
-        from ._degenerate import degenerate_faces
-
         a, b = V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]
         c = V[F[:, 2]] - V[F[:, 1]]
         l_sq = np.stack([(c * c).sum(1), (b * b).sum(1), (a * a).sum(1)], axis=1)
-        ok = ~degenerate_faces(np.linalg.norm(np.cross(a, b), axis=1), l_sq)
+        ok = ~_tol.degenerate(np.linalg.norm(np.cross(a, b), axis=1), l_sq.max(axis=1))
         F, kept = F[ok], kept[ok]
         steps.append(("have zero area", int((~ok).sum())))
     if len(F) == 0:

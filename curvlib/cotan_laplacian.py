@@ -1,13 +1,12 @@
 """The cotangent Laplacian of Proposition 5.7, from positions or from edge lengths."""
 
 import numpy as np
-import scipy.sparse as sp
 
-from ._corners import corner_sum, corners
-from ._degenerate import degenerate_faces
-from .check_mesh import MeshError, _some, check_mesh, _mesh_arg
-from .edges import edges
-from .internal_angles import _heron_area
+from ._corners import corners
+from ._operators import intrinsic_laplacian, laplacian
+from ._operators import area_gradient as _area_gradient, corner_cotangents as _corner_cotangents  # noqa: F401  (transition: mean_curvature's old import)
+from ._validate import mesh_arg, some
+from .check_mesh import MeshError, check_mesh
 
 __all__ = ["cotan_laplacian", "cotan_laplacian_intrinsic"]
 
@@ -76,24 +75,8 @@ def cotan_laplacian(V, F=None):
     >>> bool(abs(L @ np.ones(len(s.V))).max() < 1e-12), bool(abs(L - L.T).max() == 0)
     (True, True)
     """
-    V, F = check_mesh(*_mesh_arg(V, F))
-    return _cotan_laplacian(corners(V, F), F, len(V))
-
-
-def _cotan_laplacian(c, F, n):
-    """:func:`cotan_laplacian` of a checked mesh from its corners `c` (:func:`curvlib._corners.corners`)."""
-    cot, skip = _corner_cotangents(c)
-    return _assemble(cot.T, skip, F, n)
-
-
-def _corner_cotangents(c):
-    """(3, m) cotangent of every corner angle (corner-major), 0 on degenerate faces, and the degenerate mask."""
-    cross = c.cross_norm[0]  # 2 * area
-    skip = degenerate_faces(cross, c.a2.T)  # the three squared edge lengths
-    cot = c.dot / np.where(skip, 1.0, cross)
-    if skip.any():
-        cot[:, skip] = 0.0
-    return cot, skip
+    V, F = check_mesh(*mesh_arg(V, F))
+    return laplacian(corners(V, F), F, len(V))
 
 
 def cotan_laplacian_intrinsic(l_sq, F, n=None):
@@ -151,40 +134,8 @@ def cotan_laplacian_intrinsic(l_sq, F, n=None):
         raise MeshError(f"l_sq must have the shape of F, {F.shape}; got {l_sq.shape}")
     bad = ~np.isfinite(l_sq).all(axis=1) | (l_sq < 0).any(axis=1)
     if bad.any():
-        raise MeshError(f"l_sq must hold finite non-negative squared lengths; faces {_some(np.flatnonzero(bad))} do not")
+        raise MeshError(f"l_sq must hold finite non-negative squared lengths; faces {some(np.flatnonzero(bad))} do not")
     n = int(F.max()) + 1 if n is None else int(n)
     if F.min() < 0 or F.max() >= n:
         raise MeshError(f"F has vertex indices outside 0..{n - 1}")
-    area = _heron_area(np.sqrt(l_sq))
-    skip = degenerate_faces(2.0 * area, l_sq)
-    a2, b2, c2 = l_sq[:, 0:1], l_sq[:, 1:2], l_sq[:, 2:3]
-    adj = np.hstack([b2 + c2 - a2, c2 + a2 - b2, a2 + b2 - c2])  # 2 |u||v| cos, corner i
-    cot = adj / np.where(skip, 1.0, 4.0 * area)[:, None]
-    return _assemble(cot, skip, F, n)
-
-
-def _assemble(cot, skip, F, n):
-    """L from the (m, 3) corner cotangents; faces marked in `skip` contribute nothing."""
-    cot = np.where(skip[:, None], 0.0, cot)
-    topo = edges(F)  # face_edge[f, i]: the edge opposite corner i, whose weight is cot[f, i] / 2
-    w = np.bincount(topo.face_edge.ravel(), weights=0.5 * cot.ravel(), minlength=len(topo.E))
-    i, j = topo.E[:, 0], topo.E[:, 1]
-    diag = -(np.bincount(i, weights=w, minlength=n) + np.bincount(j, weights=w, minlength=n))
-    rows = np.concatenate([i, j, np.arange(n)])
-    cols = np.concatenate([j, i, np.arange(n)])
-    return sp.csr_matrix((np.concatenate([w, w, diag]), (rows, cols)), shape=(n, n))
-
-
-def _area_gradient(cot, c, F, n):
-    """``-(L @ V)`` straight from the faces: sum over corners of ``cot/2 (V_i - V_j)``, no matrix.
-
-    Vertex i of a face gets ``-(cot_{i+1} b_i + cot_{i+2} a_i) / 2`` (edges (i, i+2) and
-    (i, i+1), opposite corners i+1 and i+2): differences of positions first, as in
-    :func:`mean_curvature_normal`.
-    """
-    d = c.b * cot[[1, 2, 0]]
-    d += c.a * cot[[2, 0, 1]]
-    out = np.empty((n, 3))
-    for k in range(3):
-        out[:, k] = -0.5 * corner_sum(c, d[k], n)
-    return out
+    return intrinsic_laplacian(l_sq, F, n)

@@ -1,8 +1,8 @@
 """Edge lengths per face corner."""
 
-import numpy as np
-
-from .check_mesh import check_mesh, _mesh_arg
+from ._face_measures import opposite_lengths
+from ._validate import mesh_arg
+from .check_mesh import check_mesh
 
 __all__ = ["edge_lengths"]
 
@@ -34,13 +34,6 @@ def edge_lengths(V, F=None, *, squared=False):
     >>> curvlib.edge_lengths(V, [[0, 1, 2]])
     array([[5., 4., 3.]])
     """
-    V, F = check_mesh(*_mesh_arg(V, F))
-    return _edge_lengths(V, F, squared)
+    V, F = check_mesh(*mesh_arg(V, F))
+    return opposite_lengths(V, F, squared)
 
-
-def _edge_lengths(V, F, squared=False):
-    """:func:`edge_lengths` of a checked mesh."""
-    P = V[F]
-    d = np.roll(P, -2, axis=1) - np.roll(P, -1, axis=1)
-    l_sq = np.einsum("fij,fij->fi", d, d)
-    return l_sq if squared else np.sqrt(l_sq)

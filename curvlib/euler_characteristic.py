@@ -2,7 +2,8 @@
 
 import numpy as np
 
-from .check_mesh import check_mesh, _mesh_arg
+from ._validate import mesh_arg
+from .check_mesh import check_mesh
 from .edges import edges
 
 __all__ = ["euler_characteristic"]
@@ -38,6 +39,6 @@ def euler_characteristic(V, F=None):
     >>> curvlib.euler_characteristic(t.V, t.F)
     0
     """
-    V, F = check_mesh(*_mesh_arg(V, F))
+    V, F = check_mesh(*mesh_arg(V, F))
     nv = int(np.count_nonzero(np.bincount(F.ravel(), minlength=len(V))))
     return nv - len(edges(F).E) + len(F)

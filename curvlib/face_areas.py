@@ -1,8 +1,8 @@
 """Triangle areas."""
 
-import numpy as np
-
-from .check_mesh import check_mesh, _mesh_arg
+from ._face_measures import areas
+from ._validate import mesh_arg
+from .check_mesh import check_mesh
 
 __all__ = ["face_areas"]
 
@@ -30,11 +30,6 @@ def face_areas(V, F=None):
     >>> curvlib.face_areas(V, [[0, 1, 2]])
     array([3.])
     """
-    V, F = check_mesh(*_mesh_arg(V, F))
-    return _face_areas(V, F)
+    V, F = check_mesh(*mesh_arg(V, F))
+    return areas(V, F)
 
-
-def _face_areas(V, F):
-    """:func:`face_areas` of a checked mesh."""
-    P = V[F]
-    return 0.5 * np.linalg.norm(np.cross(P[:, 1] - P[:, 0], P[:, 2] - P[:, 0]), axis=1)

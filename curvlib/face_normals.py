@@ -1,10 +1,10 @@
 """Unit normals of triangles."""
 
-import numpy as np
-
 from ._corners import corners
-from ._degenerate import degenerate_faces
-from .check_mesh import check_mesh, _mesh_arg
+from ._face_measures import normals
+from ._face_measures import normals as _face_normals  # noqa: F401  (transition: dihedral_angles' old import)
+from ._validate import mesh_arg
+from .check_mesh import check_mesh
 
 __all__ = ["face_normals"]
 
@@ -46,16 +46,6 @@ def face_normals(V, F=None):
            [ 0.,  0., -1.],
            [ 0.,  0.,  0.]])
     """
-    V, F = check_mesh(*_mesh_arg(V, F))
-    return _face_normals(corners(V, F))
+    V, F = check_mesh(*mesh_arg(V, F))
+    return normals(corners(V, F))
 
-
-def _face_normals(cs):
-    """:func:`face_normals` from precomputed :class:`curvlib._corners.Corners`."""
-    c = cs.cross[:, 0].T  # (v1 - v0) x (v2 - v0), the cross product at corner 0
-    norm = cs.cross_norm[0]
-    bad = degenerate_faces(norm, cs.a2.T)
-    N = np.zeros(c.shape)
-    good = ~bad
-    N[good] = c[good] / norm[good, None]
-    return N

@@ -5,9 +5,8 @@ import scipy.sparse.linalg as spla
 
 from ._corners import corners
 from .check_mesh import MeshError, check_mesh
-from .cotan_laplacian import _cotan_laplacian
-from .edge_lengths import _edge_lengths
-from .mass_matrix import _mass_matrix
+from ._face_measures import opposite_lengths
+from ._operators import laplacian, mass
 
 __all__ = ["heat_geodesic_distance"]
 
@@ -79,13 +78,13 @@ def heat_geodesic_distance(V, F, sources, *, t=None):
     if src.size == 0 or src.dtype.kind not in "iu" or src.min() < 0 or src.max() >= len(V):
         raise MeshError(f"sources must be vertex indices in [0, {len(V)}); got {sources!r}")
     if t is None:
-        t = float(_edge_lengths(V, F).mean()) ** 2
+        t = float(opposite_lengths(V, F).mean()) ** 2
     if not (np.isfinite(t) and t > 0):
         raise MeshError(f"t must be a positive time (length squared); got {t!r}")
 
     c = corners(V, F)   # shared by L and M
-    L = _cotan_laplacian(c, F, len(V))
-    M = _mass_matrix(V, F, "mixed", c)
+    L = laplacian(c, F, len(V))
+    M = mass(V, F, "mixed", c)
     delta = np.zeros(len(V))
     delta[src] = 1.0
     u = spla.spsolve((M - t * L).tocsc(), delta)

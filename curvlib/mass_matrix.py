@@ -1,12 +1,9 @@
 """Mass matrices: lumped (vertex areas) or the full piecewise-linear Galerkin one."""
 
-import numpy as np
-import scipy.sparse as sp
-
-from ._corners import corners
-from .check_mesh import MeshError, check_mesh, _mesh_arg
-from .face_areas import _face_areas
-from .vertex_areas import VERTEX_AREA_KINDS, _vertex_areas
+from ._operators import mass
+from ._validate import mesh_arg
+from .check_mesh import MeshError, check_mesh
+from .vertex_areas import VERTEX_AREA_KINDS
 
 __all__ = ["mass_matrix", "MASS_MATRIX_KINDS"]
 
@@ -56,18 +53,6 @@ def mass_matrix(V, F=None, kind="mixed"):
     """
     if kind not in MASS_MATRIX_KINDS:
         raise MeshError(f"unknown mass matrix kind {kind!r}; choose one of {', '.join(MASS_MATRIX_KINDS)}")
-    V, F = check_mesh(*_mesh_arg(V, F))
-    return _mass_matrix(V, F, kind)
+    V, F = check_mesh(*mesh_arg(V, F))
+    return mass(V, F, kind)
 
-
-def _mass_matrix(V, F, kind, c=None):
-    """:func:`mass_matrix` of a checked mesh and a known `kind` (`c`: its corners, if already computed)."""
-    n = len(V)
-    if kind != "full":
-        return sp.csr_matrix(sp.diags(_vertex_areas(corners(V, F) if c is None else c, F, n, kind)))
-    A = _face_areas(V, F)
-    rows = np.repeat(F, 3, axis=1).ravel()
-    cols = np.tile(F, (1, 3)).ravel()
-    eye = np.eye(3, dtype=bool).ravel()
-    data = (A[:, None] * np.where(eye, 1.0 / 6.0, 1.0 / 12.0)[None, :]).ravel()
-    return sp.csr_matrix((data, (rows, cols)), shape=(n, n))

@@ -8,10 +8,10 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from ._warnings import MeshWarning
-from .check_mesh import MeshError, _count, _mesh_arg, _some, check_mesh
 from ._corners import corners
-from .cotan_laplacian import _cotan_laplacian, cotan_laplacian
-from .mass_matrix import _mass_matrix, mass_matrix
+from ._operators import laplacian, mass
+from ._validate import check_vertices, count, mesh_arg, some
+from .check_mesh import MeshError, check_mesh
 
 __all__ = ["MeanCurvatureFlow", "mean_curvature_flow", "FLOW_SCHEMES", "FLOW_NORMALIZATIONS", "FLOW_ON_DEGENERATE"]
 
@@ -165,7 +165,7 @@ class MeanCurvatureFlow:
 
     def __init__(self, V, F=None, *, scheme="implicit", dt, normalize=None, freeze_operator=False,
                  fixed_vertices=None, on_degenerate="raise", fixed=None):
-        V, F = check_mesh(*_mesh_arg(V, F))
+        V, F = check_mesh(*mesh_arg(V, F))
         if fixed is not None:
             warnings.warn("MeanCurvatureFlow(fixed=...) is deprecated: it freezes the operator, so it is now "
                           "called freeze_operator=...; to hold vertices in place use fixed_vertices=...",
@@ -200,16 +200,16 @@ class MeanCurvatureFlow:
             raise MeshError(f"normalize={normalize!r} rescales and moves every vertex, so it cannot hold "
                             f"fixed_vertices in place; use normalize=None with fixed_vertices")
         c = corners(V, F)   # V, F checked above: the private forms take them as they are
-        m = _mass_matrix(V, F, "mixed", c).diagonal()
+        m = mass(V, F, "mixed", c).diagonal()
         no_area = referenced & (m <= 0)
         if no_area.any():
             if on_degenerate == "raise":
-                raise MeshError(f"vertices {_some(np.flatnonzero(no_area))} have no area (only in degenerate "
+                raise MeshError(f"vertices {some(np.flatnonzero(no_area))} have no area (only in degenerate "
                                 "faces): the mass matrix is singular (on_degenerate='warn' or 'ignore' holds them "
                                 "in place instead)")
             if on_degenerate == "warn":
-                _warn(f"mean curvature flow: {_count(int(no_area.sum()), 'vertex', 'vertices')} "
-                      f"({_some(np.flatnonzero(no_area))}) lie only in degenerate faces and are held in place", 2)
+                _warn(f"mean curvature flow: {count(int(no_area.sum()), 'vertex', 'vertices')} "
+                      f"({some(np.flatnonzero(no_area))}) lie only in degenerate faces and are held in place", 2)
         self.held = held | ~referenced | no_area
         if normalize == "volume":
             if _has_boundary(F):
@@ -217,7 +217,7 @@ class MeanCurvatureFlow:
             self._vol0 = _volume(V, F)
             if abs(self._vol0) <= 1e-12 * self._A0 ** 1.5:
                 raise MeshError("normalize='volume': the mesh encloses zero volume")
-        self._L0 = _cotan_laplacian(c, F, n) if (scheme == "conformal" or self.freeze_operator) else None
+        self._L0 = laplacian(c, F, n) if (scheme == "conformal" or self.freeze_operator) else None
         self._m0 = m
         self._frozen = None
         self.steps_taken = 0
@@ -259,8 +259,10 @@ class MeanCurvatureFlow:
         """(m, L) of the current step (m the diagonal of M)."""
         if self.freeze_operator:
             return self._m0, self._L0
-        m = mass_matrix(X, self.F, "mixed").diagonal()
-        L = self._L0 if self.scheme == "conformal" else cotan_laplacian(X, self.F)
+        X = check_vertices(X)   # the positions of this step (F was checked once, in __init__)
+        c = corners(X, self.F)
+        m = mass(X, self.F, "mixed", c).diagonal()
+        L = self._L0 if self.scheme == "conformal" else laplacian(c, self.F, self.n)
         return m, L
 
     def step(self, X):
@@ -320,7 +322,7 @@ class MeanCurvatureFlow:
         A = float(a.sum())
         if not A > 0:
             raise self._error(k, "the total area collapsed to 0", np.arange(len(self.F)), X)
-        m = mass_matrix(Y, self.F, "mixed").diagonal()
+        m = mass(check_vertices(Y), self.F, "mixed").diagonal()
         c = (m[:, None] * Y).sum(axis=0) / m.sum()
         if self.normalize == "area":
             s = np.sqrt(self._A0 / A)
@@ -336,7 +338,7 @@ class MeanCurvatureFlow:
 
     def _error(self, k, why, faces, X):
         faces = np.asarray(faces, dtype=np.int64)
-        where = f" at faces {_some(faces)}" if len(faces) else ""
+        where = f" at faces {some(faces)}" if len(faces) else ""
         hint = " (on_degenerate='warn' or 'ignore' goes on past it)" if self.on_degenerate == "raise" else ""
         err = MeshError(f"mean curvature flow ({self.scheme}, dt={self.dt:g}) degenerated at step {k}: "
                         f"{why}{where}{hint}")
@@ -351,7 +353,7 @@ class MeanCurvatureFlow:
         if nonfinite:
             if not go_on:
                 faces = np.flatnonzero(bad[self.F].any(axis=1))
-                raise self._error(k, f"non-finite coordinates at vertices {_some(np.flatnonzero(bad))}", faces, X)
+                raise self._error(k, f"non-finite coordinates at vertices {some(np.flatnonzero(bad))}", faces, X)
             Y = Y.copy()
             Y[bad] = X[bad]
         a, c = _areas_normals(Y, self.F)
@@ -404,7 +406,7 @@ def _summary(records, scheme, dt, steps=None):
     what = [f"{name} {int(r[:, i].max())}" for i, name in ((1, "flipped faces"), (2, "collapsed faces"),
                                                           (3, "held vertices (non-finite or no area)"))
             if r[:, i].any()]
-    return (f"mean curvature flow ({scheme}, dt={dt:g}): {_count(len(r), 'step')}{of} degenerated, first at step "
+    return (f"mean curvature flow ({scheme}, dt={dt:g}): {count(len(r), 'step')}{of} degenerated, first at step "
             f"{int(r[0, 0])} (at most {', '.join(what)} per step); smaller dt or freeze_operator=True may avoid it")
 
 
@@ -550,7 +552,7 @@ def mean_curvature_flow(V, F=None, *, dt, steps, scheme="implicit", normalize=No
                       "called freeze_operator=...; to hold vertices in place use fixed_vertices=...",
                       DeprecationWarning, stacklevel=2)
         freeze_operator = fixed
-    V, F = check_mesh(*_mesh_arg(V, F))
+    V, F = check_mesh(*mesh_arg(V, F))
     flow = MeanCurvatureFlow(V, F, scheme=scheme, dt=dt, normalize=normalize, freeze_operator=freeze_operator,
                              fixed_vertices=fixed_vertices, on_degenerate=on_degenerate)
     X = flow.run(V, steps, return_steps=return_steps, progress=progress, _stacklevel=3)

@@ -35,9 +35,9 @@ def test_no_duplicates_is_the_identity_and_negative_zero_merges():
 def test_hash_collisions_fall_back_to_exact_comparison(monkeypatch):
     import importlib
 
-    mv = importlib.import_module("curvlib.merge_vertices")
+    welding = importlib.import_module("curvlib._welding")   # the kernel of merge_vertices
 
-    monkeypatch.setattr(mv, "_MIX", (np.uint64(0), np.uint64(0), np.uint64(0)))   # every row hashes to 0
+    monkeypatch.setattr(welding, "MIX", (np.uint64(0), np.uint64(0), np.uint64(0)))   # every row hashes to 0
     V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 0, 0], [0, 1, 0], [1, 0, 0]])
     assert curvlib.merge_vertices(V, [[0, 1, 3]]).vertex_map.tolist() == [0, 1, 0, 2, 1]
 

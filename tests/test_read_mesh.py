@@ -545,12 +545,12 @@ def test_stl_merge_false_keeps_every_corner_as_libigl_does(tmp_path, sphere):
 def test_stl_float32_weld_survives_hash_collisions(tmp_path, sphere, monkeypatch):
     import importlib
 
-    mv = importlib.import_module("curvlib.merge_vertices")
+    welding = importlib.import_module("curvlib._welding")   # merge_vertices' kernel, which read_mesh uses
     V, F = sphere
     path = tmp_path / "m.stl"
     curvlib.write_mesh(path, V, F)
     expected = curvlib.read_mesh(path)
-    monkeypatch.setattr(mv, "_MIX", (np.uint64(0), np.uint64(0), np.uint64(0)))   # every corner hashes to 0
+    monkeypatch.setattr(welding, "MIX", (np.uint64(0), np.uint64(0), np.uint64(0)))   # every corner hashes to 0
     V2, F2 = curvlib.read_mesh(path)
     np.testing.assert_array_equal(V2, expected[0])
     np.testing.assert_array_equal(F2, expected[1])

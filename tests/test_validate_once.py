@@ -1,9 +1,10 @@
 """Validate once when functions compose: a public call runs check_mesh once.
 
 Public functions validate their input; when one public function builds on
-others it hands them the checked arrays through their private forms (e.g.
-``_mass_matrix``, ``_cotan_laplacian``, ``_face_normals``), so the mesh is
-checked once per call however many steps the computation has.
+others it hands the checked arrays to their unchecked kernels in the toolkit
+modules (e.g. ``_operators.mass``, ``_operators.laplacian``,
+``_face_measures.normals``), so the mesh is checked once per call however
+many steps the computation has.
 """
 
 import inspect
@@ -16,14 +17,15 @@ import pytest
 import curvlib
 
 # check_mesh is imported by name into every module, so it cannot be patched where it is used; the
-# vertex check it calls first is looked up in curvlib/check_mesh.py's globals at each call, so
+# vertex check it calls first (curvlib._validate.check_vertices) is looked up in curvlib/check_mesh.py's
+# globals at each call, so
 # counting that function counts the check_mesh calls. (``curvlib.check_mesh`` is the function,
 # which shadows the module: take the module from sys.modules.)
 _CHECK_MODULE = sys.modules["curvlib.check_mesh"]
 
 
 def _check_mesh_calls(fn, *args, **kwargs):
-    with mock.patch.object(_CHECK_MODULE, "_check_vertices", wraps=_CHECK_MODULE._check_vertices) as spy:
+    with mock.patch.object(_CHECK_MODULE, "check_vertices", wraps=_CHECK_MODULE.check_vertices) as spy:
         fn(*args, **kwargs)
     return spy.call_count
 
