@@ -2,8 +2,8 @@
 
 import numpy as np
 
-from ._jet_fit import DEGREES, fit_all, layout
 from ._neighbourhoods import ball_pattern, check_rings_or_radius, grow, one_ring
+from ._polyfit import DEGREES, fit_all, layout
 from ._quadric_fit import angle_normals
 from .quadric_curvature import check_interpolate
 from ._tensor_frames import check_normals, check_rings, principal_from_tensor, result, tangent_frames

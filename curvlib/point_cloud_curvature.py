@@ -6,10 +6,8 @@ from typing import NamedTuple
 import numpy as np
 import scipy.sparse as sp
 
-from ._jet_fit import DEGREES, layout
-from ._jet_fit import fit_all as jet_fit_all
 from ._neighbourhoods import ball_pattern, check_radius, knn_pattern
-from ._quadric_fit import fit_all as quadric_fit_all
+from ._polyfit import DEGREES, fit_all, layout
 from ._tensor_frames import check_normals, principal_from_tensor, result, tangent_frames
 from .check_mesh import MeshError
 
@@ -247,14 +245,14 @@ def point_cloud_curvature(P, k=None, radius=None, method="jet", *, degree=3, nor
     indices = R.indices.astype(np.intp)
     candidates = np.flatnonzero((counts - 1 >= need) & (np.linalg.norm(N, axis=1) > 0.5))
     if method == "quadric":
-        (s11, s12, s22), valid = quadric_fit_all(P, starts, counts, indices, candidates, T1, T2, N, h or 1.0)
+        (s11, s12, s22), valid = fit_all(P, starts, counts, indices, candidates, T1, T2, N, 2, h=h or 1.0)
     else:
-        (s11, s12, s22), valid = jet_fit_all(P, starts, counts, indices, candidates, T1, T2, N, degree)
+        (s11, s12, s22), valid = fit_all(P, starts, counts, indices, candidates, T1, T2, N, degree)
         d = degree
         while d > 2 and not valid[candidates].all():   # singular designs: the next lower degree, same points
             d -= 1
             rest = candidates[~valid[candidates]]
-            (r11, r12, r22), rvalid = jet_fit_all(P, starts, counts, indices, rest, T1, T2, N, d)
+            (r11, r12, r22), rvalid = fit_all(P, starts, counts, indices, rest, T1, T2, N, d)
             won = rest[rvalid[rest]]
             s11[won], s12[won], s22[won] = r11[won], r12[won], r22[won]
             valid[won] = True

@@ -3,7 +3,8 @@
 import numpy as np
 
 from ._neighbourhoods import ball_pattern, check_rings_or_radius, grow, one_ring
-from ._quadric_fit import angle_normals, fit_all
+from ._polyfit import fit_all
+from ._quadric_fit import angle_normals
 from ._tensor_frames import check_normals, check_rings, principal_from_tensor, result, tangent_frames
 from .check_mesh import check_mesh, _mesh_arg, MeshError
 
@@ -153,6 +154,6 @@ def quadric_curvature(V, F=None, *, rings=None, normals=None, radius=None, inter
         counts[few] = np.diff(sub.indptr)
         indices = np.concatenate([indices, sub.indices.astype(np.intp)])
     candidates = np.flatnonzero((counts - 1 >= _MIN_POINTS) & (np.linalg.norm(N, axis=1) > 0.5))
-    (s11, s12, s22), valid = fit_all(V, starts, counts, indices, candidates, T1, T2, N, h, interpolate)
+    (s11, s12, s22), valid = fit_all(V, starts, counts, indices, candidates, T1, T2, N, 2, interpolate, h)
     kmin, kmax, dmin, dmax = principal_from_tensor(s11, s12, s22, T1, T2)
     return result(kmin, kmax, dmin, dmax, valid)

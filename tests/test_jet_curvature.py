@@ -302,7 +302,7 @@ def test_singular_fits_near_a_grid_boundary_get_a_second_attempt(degree):
     x, y = np.meshgrid(np.linspace(0, 1, 7), np.linspace(0, 1, 7), indexing="ij")
     V = np.c_[x.ravel(), y.ravel(), np.zeros(49)]
     F = curvlib.shapes.grid_faces(7, 7, periodic_u=False, periodic_v=False)
-    from curvlib import _jet_fit
+    from curvlib import _polyfit
     from curvlib._neighbourhoods import grow, one_ring
 
     # the first attempt alone: rejected as singular at some vertices near the boundary
@@ -311,8 +311,8 @@ def test_singular_fits_near_a_grid_boundary_get_a_second_attempt(degree):
     T1, T2 = curvlib._tensor_frames.tangent_frames(N)
     R = grow(one_ring(F, n), one_ring(F, n), 1)
     counts = np.diff(R.indptr)
-    cand = np.flatnonzero(counts - 1 >= _jet_fit.layout(degree)["n"] + 1)
-    _, valid = _jet_fit.fit_all(V, R.indptr[:-1].astype(np.intp), counts.astype(np.intp),
+    cand = np.flatnonzero(counts - 1 >= _polyfit.layout(degree)["n"] + 1)
+    _, valid = _polyfit.fit_all(V, R.indptr[:-1].astype(np.intp), counts.astype(np.intp),
                                 R.indices.astype(np.intp), cand, T1, T2, N, degree)
     assert (~valid[cand]).sum() >= 4
     c = curvlib.jet_curvature(V, F, degree=degree)
@@ -353,16 +353,16 @@ def test_blocking_and_threads_do_not_change_the_values(monkeypatch, interpolate)
     """Tiny blocks (mixed neighbourhood sizes padded in one block), tiny solve blocks and the
     two-thread path give the same values as one thread with the default blocks (with the constant
     term too: the padding must not count as points)."""
-    from curvlib import _jet_fit
+    from curvlib import _polyfit
 
     rng = np.random.default_rng(2)
     m = _mesh("catenoid", 24, 0.2)
     V, F = m.V, m.F[rng.permutation(len(m.F))]
     want = curvlib.jet_curvature(V, F, degree=3, interpolate=interpolate)
-    monkeypatch.setattr(_jet_fit, "_THREADED", 64)
-    monkeypatch.setattr(_jet_fit, "_BLOCK_PAIRS", 200)
-    monkeypatch.setattr(_jet_fit, "_MIN_BLOCK", 3)
-    monkeypatch.setattr(_jet_fit, "_FIT_BLOCK", 7)
+    monkeypatch.setattr(_polyfit, "_THREADED", 64)
+    monkeypatch.setattr(_polyfit, "_BLOCK_PAIRS", 200)
+    monkeypatch.setattr(_polyfit, "_MIN_BLOCK", 3)
+    monkeypatch.setattr(_polyfit, "_FIT_BLOCK", 7)
     got = curvlib.jet_curvature(V, F, degree=3, interpolate=interpolate)
     for a, b in zip(want, got):
         np.testing.assert_allclose(b, a, rtol=1e-12, atol=1e-12)
@@ -373,9 +373,9 @@ def test_conditioning_test_is_the_eigenvalue_test(degree):
     """The LDL^T-bound test decides exactly like lam_min > 1e-10 lam_max of the unit-diagonal normal
     matrix, on fits from well-posed to exactly singular (points ever closer to a line), and the
     eigenvalue fallback for the undecided ones is exercised; the solution is the least-squares one."""
-    from curvlib import _jet_fit
+    from curvlib import _polyfit
 
-    lay = _jet_fit.layout(degree)
+    lay = _polyfit.layout(degree)
     rng = np.random.default_rng(degree)
     S, Mn, coefs = [], [], []
     exps = lay["exps"]
@@ -395,7 +395,7 @@ def test_conditioning_test_is_the_eigenvalue_test(degree):
     S = np.array(S).T
     lam = np.linalg.eigvalsh(np.array(Mn))
     expected = lam[:, 0] > 1e-10 * lam[:, -1]
-    coef, ok = _jet_fit._solve(S, lay)
+    coef, ok = _polyfit.solve(S, lay)
     assert expected.any() and not expected.all()
     assert np.array_equal(ok, expected)
     # some were decided by the eigenvalue fallback: trace(Mn^-1) in the band the bounds leave open

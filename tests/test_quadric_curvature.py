@@ -153,8 +153,9 @@ def test_agrees_with_a_per_vertex_reference(rings, interpolate):
 def test_conditioning_test_is_the_eigenvalue_test():
     # the LDL^T-bound test decides exactly like lam_min > 1e-10 lam_max of the
     # unit-diagonal normal matrix, on fits from well-posed to exactly singular
-    from curvlib import _quadric_fit
+    from curvlib import _polyfit
 
+    lay = _polyfit.layout(2)
     rng = np.random.default_rng(0)
     S, Mn, Mr, dgs = [], [], [], []
     for delta in np.r_[np.logspace(-12, 0, 400), 0.0]:
@@ -162,11 +163,13 @@ def test_conditioning_test_is_the_eigenvalue_test():
         y = delta * rng.uniform(-1, 1, 12) + 0.3 * x   # nearly on a line
         z = rng.uniform(-1, 1, 12)
         x2, xy, y2 = x * x, x * y, y * y
-        pairs = ((x2, x2), (x2, xy), (x2, y2), (xy, y2), (y2, y2), (x2, x), (x2, y), (xy, y), (y2, y),
-                 (x, x), (x, y), (y, y), (x2, z), (xy, z), (y2, z), (x, z), (y, z))
-        S.append([np.sum(a * b) for a, b in pairs])
         Phi = np.c_[x2, xy, y2, x, y]
         M = Phi.T @ Phi
+        P = np.c_[x, y, x2, xy, y2]                      # the kernel's order of the unknowns
+        s = np.empty(lay["nmom"] + lay["n"])
+        s[lay["M"]] = P.T @ P
+        s[lay["nmom"]:] = P.T @ z
+        S.append(s)
         dg = np.sqrt(np.diag(M))
         Mn.append(M / np.outer(dg, dg))
         Mr.append(Phi.T @ z / dg)
@@ -174,11 +177,14 @@ def test_conditioning_test_is_the_eigenvalue_test():
     S = np.array(S).T
     lam = np.linalg.eigvalsh(np.array(Mn))
     expected = lam[:, 0] > 1e-10 * lam[:, -1]
-    coef, ok = _quadric_fit.fit_block(S)
+    coef, ok = _polyfit.solve(S, lay)      # (a, b, c, d, e): the order of Phi
     assert expected.any() and not expected.all()
     assert np.array_equal(ok, expected)
-    ambiguous = _quadric_fit._fit(S)[2]
-    assert ambiguous.sum() >= 3 and (ambiguous & expected).any()   # the eigenvalue fallback was exercised
+    # the eigenvalue fallback was exercised: trace(Mn^-1) in the band the LDL^T bounds leave open
+    pos = lam[:, 0] > 0
+    tr = (1.0 / lam[pos]).sum(axis=1)
+    band = (tr >= 0.5 / (5 * 1e-10)) & (tr <= 2 * 5 / 1e-10)
+    assert band.sum() >= 3 and (band & expected[pos]).any()
     # the accepted fits solve their (scaled) normal equations, backward stably
     for i in np.flatnonzero(ok):
         M, r = np.array(Mn[i]), Mr[i]

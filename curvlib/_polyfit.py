@@ -1,20 +1,30 @@
-"""Blocked, vectorised kernels of :func:`curvlib.jet_curvature` (private).
+"""The blocked least-squares fit of a height-function polynomial (private toolkit).
 
-The layout is that of :mod:`curvlib._quadric_fit` (whose ring and normal
-helpers are reused): vertices sorted by neighbourhood size, blocks of about
-:data:`_BLOCK_PAIRS` (vertex, neighbour) pairs laid out as a padded
+The one fitting core of :func:`curvlib.quadric_curvature` (degree 2) and
+:func:`curvlib.jet_curvature` (degree 2, 3 or 4), and of
+:func:`curvlib.point_cloud_curvature`. At a vertex p with frame (t1, t2, n)
+the neighbours are written in local coordinates ``(u, v, z)`` and
+``z = sum c_ij u^i v^j`` (``1 <= i + j <= degree``, plus a constant with
+``interpolate=False``) is fitted by least squares; :func:`shape_operator`
+turns the first and second derivatives into the fitted graph's shape
+operator.
+
+Layout: the vertices are sorted by neighbourhood size; blocks of about
+:data:`_BLOCK_PAIRS` (vertex, neighbour) pairs are laid out as a padded
 ``(K, nb)`` table of neighbour indices, padded with the vertex itself (a
-zero offset: the padding adds exact zeros to every sum, since the jet has no
-constant term). Per block, the local coordinates are divided by each
-vertex's RMS neighbour distance ``s`` (so every moment is of order one), the
-monomials ``u^i v^j`` (``1 <= i + j <= degree``) are formed once, and the
-distinct moments of the normal equations (``sum u^i v^j``,
-``2 <= i + j <= 2 degree``, and ``sum z u^i v^j``) are fused product-sums over
-the K axis. The ``n x n`` systems (n = 5, 9, 14 unknowns) are
+zero offset: the padding adds exact zeros to every sum; the constant's
+moments are not formed from the padded table). Per block, the local
+coordinates are divided by a length (the quadric's global mean edge length
+h, or each vertex's RMS neighbour distance for the jet) so every moment is of
+order one, the monomials are formed once, and the distinct moments of the
+normal equations are fused product-sums over the K axis (:func:`moments`).
+The ``n x n`` systems (n = 5, 9, 14 unknowns, one more with a constant) are
 Jacobi-scaled, factored by LDL^T and solved in blocks of :data:`_FIT_BLOCK`
-vertices, one ``(n, nb)`` row of arrays per step. From :data:`_THREADED`
-vertices on, two threads share the work (halves of the sorted vertices,
-disjoint outputs; numpy releases the GIL in its array loops).
+vertices, one ``(n, nb)`` row of arrays per step (:func:`solve`); the
+conditioning test ``lam_min > 1e-10 lam_max`` is decided from the
+factorisation where its bounds suffice. From :data:`_THREADED` vertices on,
+two threads share the work (halves of the sorted vertices, disjoint outputs;
+numpy releases the GIL in its array loops).
 """
 
 import functools
@@ -22,17 +32,16 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
-from ._quadric_fit import shape_operator
-
-_BLOCK_PAIRS = 1 << 15   # (vertex, neighbour) pairs per block of moments
+_BLOCK_PAIRS = 1 << 15   # (vertex, neighbour) pairs per block of moments: work buffers of ~0.25 MB each
 _MIN_BLOCK = 16          # vertices per block at least (huge neighbourhoods: bounded work buffers)
 _FIT_BLOCK = 1 << 13     # vertices per block of the n x n solves
 _THREADED = 1 << 15      # from this many vertices on, two threads share the fits
 
 # conditioning test on the Jacobi-scaled normal matrix Mn (unit diagonal, so
-# 1 <= lam_max <= n): a vertex passes iff lam_min > _COND * lam_max (as the quadric fit).
+# 1 <= lam_max <= n): a vertex passes iff lam_min > _COND * lam_max.
 _COND = 1e-10
 
+#: The degrees of the fitted polynomial.
 DEGREES = (2, 3, 4)
 
 
@@ -68,14 +77,15 @@ def layout(degree, constant=False):
             "constant": constant}
 
 
-class _Workspace:
-    """Reused block buffers (fresh temporaries would be page-faulted every block)."""
+class Workspace:
+    """Reused block buffers: fresh (K, nb) temporaries would be mmap'ed and page-faulted every block."""
 
     def __init__(self, nmono):
         self.size = 0
         self.nmono = nmono
 
     def get(self, K, nb):
+        """Views ``D`` (3, K, nb), ``z`` (K, nb), ``mono`` (nmono, K, nb) float and ``idx, pos`` (K, nb) intp."""
         sz = K * nb
         if sz > self.size:
             self.size = sz
@@ -87,24 +97,30 @@ class _Workspace:
         return D, z, mono, self.i[:sz].reshape(K, nb), self.i[sz:2 * sz].reshape(K, nb)
 
 
-def _moments(idx, rows, npts, Vc, frames, lay, out, scale, D, z, mono):
+def moments(idx, rows, npts, Vc, frames, lay, out, scale, D, z, mono, h=None):
     """The distinct sums of one block into `out` (nmom + n, nb) and the vertices' scales into `scale` (nb,).
 
     `frames` (3, 3, nb) are (t1, t2, n) of the block's vertices (frame,
     coordinate), `npts` their neighbour counts (the vertex itself excluded).
+    The local coordinates are divided by `h` (a global length, the quadric's
+    mean edge length) if given, else by each vertex's RMS neighbour distance.
     With a constant term (``lay["constant"]``) the constant monomial is not
     formed (the padding would count in it): its moments ``sum u``,
     ``sum v``, ``sum z`` are sums of the other monomials (to which the
     padding adds zero) and the point count ``npts + 1`` is given.
     """
     for k in range(3):   # offsets q - p
-        np.take(Vc[k], idx, out=D[k])
+        np.take(Vc[k], idx, out=D[k], mode="clip")   # (valid indices; 'raise' would buffer out)
         D[k] -= Vc[k][rows]
-    r2 = np.einsum("ckn,ckn->n", D, D)
-    s = np.sqrt(r2 / np.maximum(npts, 1))
-    s[~(s > 0)] = 1.0      # all neighbours on p: a zero matrix, rejected by the fit
-    scale[:] = s
-    fs = frames / s          # (3, 3, nb)
+    if h is None:
+        r2 = np.einsum("ckn,ckn->n", D, D)
+        s = np.sqrt(r2 / np.maximum(npts, 1))
+        s[~(s > 0)] = 1.0      # all neighbours on p: a zero matrix, rejected by the fit
+        scale[:] = s
+        fs = frames / s          # (3, 3, nb)
+    else:
+        scale[:] = h
+        fs = frames / h
     np.einsum("ckn,cn->kn", D, fs[0], out=mono[0])   # u / s
     np.einsum("ckn,cn->kn", D, fs[1], out=mono[1])   # v / s
     np.einsum("ckn,cn->kn", D, fs[2], out=z)         # z / s
@@ -127,13 +143,13 @@ def _moments(idx, rows, npts, Vc, frames, lay, out, scale, D, z, mono):
         np.einsum("kn->n", z, out=out[m + nm])        # sum z
 
 
-def _solve(S, lay, work=None):
+def solve(S, lay, work=None):
     """Solve the Jacobi-scaled normal equations of one block (moments `S` (nmom + n, nb)).
 
     Returns ``(coef5, ok)``: the coefficients of ``u^2, uv, v^2, u, v``
-    (the order of :func:`curvlib._quadric_fit.shape_operator`) (5, nb), and
+    (the order of :func:`shape_operator`) (5, nb), and
     the vertices whose Jacobi-scaled normal matrix has
-    ``lam_min > 1e-10 lam_max``. As in :mod:`curvlib._quadric_fit` that test is
+    ``lam_min > 1e-10 lam_max``. That test is
     decided from the LDL^T factorisation (pivots ``d_j >= lam_min``,
     ``1 / trace(Mn^-1) <= lam_min <= n / trace(Mn^-1)``, ``1 <= lam_max <= n``);
     the vertices the bounds leave undecided get an eigenvalue computation.
@@ -206,13 +222,32 @@ def _solve(S, lay, work=None):
     return coef[[2, 3, 4, 0, 1]], ok
 
 
-def fit_all(V, starts, counts, indices, candidates, T1, T2, N, degree, interpolate=True):
-    """Shape operators ``(3, n)`` and validity of the jet fits at the `candidates`.
+def shape_operator(coef, h):
+    """The fitted graph's shape operator ``(s11, s12, s22)`` in the minimally rotated vertex frame, divided by h."""
+    a, b, c, d, e = coef
+    W = np.sqrt(1.0 + d * d + e * e)
+    mx, my, mz = -d / W, -e / W, 1.0 / W
+    # parameter coordinates of the minimally rotated frame (tangent to the graph)
+    j11 = 1.0 - mx * mx / (1.0 + mz)
+    j12 = -mx * my / (1.0 + mz)
+    j22 = 1.0 - my * my / (1.0 + mz)
+    # II = -Hess / W in parameter coordinates, then J^T II J (orthonormal basis)
+    h11, h12, h22 = -2.0 * a / W, -b / W, -2.0 * c / W
+    s11 = j11 * (h11 * j11 + h12 * j12) + j12 * (h12 * j11 + h22 * j12)
+    s12 = j11 * (h11 * j12 + h12 * j22) + j12 * (h12 * j12 + h22 * j22)
+    s22 = j12 * (h11 * j12 + h12 * j22) + j22 * (h12 * j12 + h22 * j22)
+    return s11 / h, s12 / h, s22 / h
+
+
+def fit_all(V, starts, counts, indices, candidates, T1, T2, N, degree, interpolate=True, h=None):
+    """Shape operators ``(3, n)`` and validity of the polynomial fits at the `candidates`.
 
     Row i's neighbourhood (i itself included) is ``indices[starts[i]:starts[i] + counts[i]]``.
-    With ``interpolate=False`` the jet has a constant term (one unknown
+    With ``interpolate=False`` the polynomial has a constant term (one unknown
     more, the vertex one of the data points; the constant is the last
-    unknown, so the first five are still ``u, v, u^2, uv, v^2``).
+    unknown, so the first five are still ``u, v, u^2, uv, v^2``). `h`: the
+    length the local coordinates are divided by (None: each vertex's RMS
+    neighbour distance).
     """
     lay = layout(degree, not interpolate)
     nv = len(V)
@@ -232,7 +267,7 @@ def fit_all(V, starts, counts, indices, candidates, T1, T2, N, degree, interpola
         """Moments and fits of the sorted vertices lo:hi (disjoint output columns per call)."""
         S = np.empty((lay["nmom"] + lay["n"], hi - lo))
         scale = np.empty(hi - lo)
-        ws = _Workspace(lay["n"] - lay["constant"])
+        ws = Workspace(lay["n"] - lay["constant"])
         work = {}
         i = lo
         while i < hi:
@@ -244,18 +279,18 @@ def fit_all(V, starts, counts, indices, candidates, T1, T2, N, degree, interpola
             slot = np.arange(K)[:, None]
             if csorted[i] == K:   # one size (sorted: the usual case)
                 np.add(slot, ssorted[i:j], out=pos)
-                np.take(indices, pos, out=idx)
+                np.take(indices, pos, out=idx, mode="clip")
             else:                 # pad with the vertex itself: a zero offset, exact zeros in every sum
                 c = csorted[i:j]
                 np.add(np.minimum(slot, c - 1), ssorted[i:j], out=pos)
-                np.take(indices, pos, out=idx)
+                np.take(indices, pos, out=idx, mode="clip")
                 np.copyto(idx, rows, where=slot >= c)
-            _moments(idx, rows, csorted[i:j] - 1, Vc, Fs[:, :, i:j], lay, S[:, i - lo:j - lo], scale[i - lo:j - lo],
-                     D, z, mono)
+            moments(idx, rows, csorted[i:j] - 1, Vc, Fs[:, :, i:j], lay, S[:, i - lo:j - lo], scale[i - lo:j - lo],
+                    D, z, mono, h)
             i = j
         for i in range(lo, hi, _FIT_BLOCK):
             j = min(i + _FIT_BLOCK, hi)
-            coef, ok = _solve(S[:, i - lo:j - lo], lay, work)
+            coef, ok = solve(S[:, i - lo:j - lo], lay, work)
             coef[:, ~ok] = 0.0
             rows = order[i:j]
             for k, sk in enumerate(shape_operator(coef, scale[i - lo:j - lo])):
