@@ -6,15 +6,12 @@ the programming exercises as editable stubs followed by check cells; student
 notebooks copied into an empty folder run top to bottom in a fresh kernel.
 """
 
-import asyncio
 import importlib.util
 import json
-import os
 import pathlib
 import re
 import subprocess
 import sys
-from concurrent.futures import ThreadPoolExecutor
 
 import pytest
 import yaml
@@ -22,6 +19,8 @@ import yaml
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "book" / "_ext"))
 import curvlib_notebook  # noqa: E402
+
+from . import _notebooks  # noqa: E402
 
 spec = importlib.util.spec_from_file_location("student_edition", ROOT / "scripts" / "student_edition.py")
 student_edition = importlib.util.module_from_spec(spec)
@@ -140,7 +139,7 @@ def test_glue_in_a_notebook_shows_plain_outputs(book, tmp_path):
     assert "from myst_nb import glue" not in cell.source and "glue('hidden', 0.25, display=False)" in cell.source
     path = tmp_path / "glued.ipynb"
     curvlib_notebook.write_notebook(nb, path)
-    outputs = _execute(path).cells[-1].outputs
+    outputs = _notebooks.execute(path).cells[-1].outputs
     assert [sorted(o.get("data", {})) for o in outputs] == [["text/plain"]], outputs   # the shown one only
     assert outputs[0]["data"]["text/plain"] == "'seventeen'"
 
@@ -203,52 +202,14 @@ def test_student_notebooks_leave_out_the_instructors_page(student_root, tmp_path
     assert names == set(PAGES) - set(student_edition.INSTRUCTOR_PAGES)
 
 
-def _execute(nb_path):
-    import nbclient
-    import nbformat
-
-    nb = nbformat.read(nb_path, as_version=4)
-    env = {k: v for k, v in os.environ.items() if not k.startswith("CURVLIB_")}
-    client = nbclient.NotebookClient(nb, timeout=300, kernel_name="python3",
-                                     resources={"metadata": {"path": str(nb_path.parent)}})
-    # env: the kernel's environment (no book-build marker, no views folder), given to the kernel rather than
-    # set here. The run gets a thread and an event loop of its own, closed afterwards: it works beside a
-    # running loop (Playwright's, in the same session) and several notebooks can run side by side.
-
-    def run():
-        loop = asyncio.new_event_loop()
-        try:
-            loop.run_until_complete(client.async_execute(env=env))
-        finally:
-            loop.run_until_complete(loop.shutdown_asyncgens())
-            loop.close()
-
-    with ThreadPoolExecutor(max_workers=1) as pool:
-        pool.submit(run).result()
-    return nb
-
-
-def _outputs(cell):
-    return "".join("".join(o.get("text", "")) + "".join(o.get("data", {}).get("text/html", "")) for o in cell.get("outputs", []))
-
-
-def _copy_out(student_root, tmp_path, page):
-    folder = tmp_path / "empty"
-    folder.mkdir(exist_ok=True)
-    nb = curvlib_notebook.page_to_notebook(student_root / "book" / f"{page}.md", curvlib_notebook.Book(student_root))
-    path = folder / f"{page}.ipynb"
-    curvlib_notebook.write_notebook(nb, path)
-    return path
-
-
 def test_student_exercises_notebook_runs_out_of_the_repository(student_root, tmp_path):
     """Stubs untouched: every check cell says "not implemented yet" and the run goes on to the end."""
-    nb = _execute(_copy_out(student_root, tmp_path, "exercises"))
+    nb = _notebooks.execute(_notebooks.copy_out(student_root, tmp_path, "exercises"))
     checks = [c for c in nb.cells if "curvlib-check" in c.metadata.get("tags", [])]
     assert len(checks) >= 5
     for cell in checks:
-        assert "not implemented yet" in _outputs(cell), _outputs(cell)[:300]
-    assert "curvlib" in _outputs(nb.cells[1]) and "is ready" in _outputs(nb.cells[1])
+        assert "not implemented yet" in _notebooks.outputs(cell), _notebooks.outputs(cell)[:300]
+    assert "curvlib" in _notebooks.outputs(nb.cells[1]) and "is ready" in _notebooks.outputs(nb.cells[1])
     assert nb.cells[-1].cell_type != "code" or nb.cells[-1].execution_count is not None
 
 
@@ -268,7 +229,7 @@ def angle_defect(V, F):
 
 def test_student_notebook_with_a_solution_passes_its_check(student_root, tmp_path):
     """The check cell reports a pass once the stub's body is written."""
-    path = _copy_out(student_root, tmp_path, "exercises")
+    path = _notebooks.copy_out(student_root, tmp_path, "exercises")
     import nbformat
 
     nb = nbformat.read(path, as_version=4)
@@ -277,17 +238,17 @@ def test_student_notebook_with_a_solution_passes_its_check(student_root, tmp_pat
                 "curvlib-exercise" in cell.metadata.get("tags", []):
             cell.source = SOLUTION
     nbformat.write(nb, path)
-    nb = _execute(path)
+    nb = _notebooks.execute(path)
     check = next(c for c in nb.cells if c.metadata.get("curvlib", {}).get("checker") == "check_angle_defect"
                  and "curvlib-check" in c.metadata.get("tags", []))
-    assert "check_angle_defect: passed" in _outputs(check), _outputs(check)[:500]
+    assert "check_angle_defect: passed" in _notebooks.outputs(check), _notebooks.outputs(check)[:500]
 
 
 @pytest.mark.slow  # about 70 s on a loaded 2-core machine (PyVista rendering)
 def test_student_notebook_with_a_3d_view_embeds_it(student_root, tmp_path):
-    path = _copy_out(student_root, tmp_path, "gaussian-curvature")
-    nb = _execute(path)
-    html = "".join(c for c in (_outputs(cell) for cell in nb.cells) if "curvlib-3d" in c)
+    path = _notebooks.copy_out(student_root, tmp_path, "gaussian-curvature")
+    nb = _notebooks.execute(path)
+    html = "".join(c for c in (_notebooks.outputs(cell) for cell in nb.cells) if "curvlib-3d" in c)
     assert html, "no 3D view in the outputs"
     assert "srcdoc=" in html and 'src="../views/' not in html
     assert sorted(p.name for p in path.parent.iterdir()) == [path.name]   # nothing written beside it
@@ -333,14 +294,14 @@ def test_student_notebook_with_the_reference_solutions_passes_every_check(book, 
 
     teacher = curvlib_notebook.page_to_notebook(ROOT / "book" / "exercises.md", book)
     solutions = curvlib_notebook.reference_solutions(teacher)
-    path = _copy_out(student_root, tmp_path, "exercises")
+    path = _notebooks.copy_out(student_root, tmp_path, "exercises")
     nb = nbformat.read(path, as_version=4)
     stubs = [c for c in nb.cells if "curvlib-exercise" in c.metadata.get("tags", [])]
     assert len(stubs) >= 5 and all(solutions.get(c.metadata["curvlib"]["exercise"]) for c in stubs), sorted(solutions)
     for cell in stubs:
         cell.source = solutions[cell.metadata["curvlib"]["exercise"]]
     nbformat.write(nb, path)
-    nb = _execute(path)
+    nb = _notebooks.execute(path)
     checks = [c for c in nb.cells if "curvlib-check" in c.metadata.get("tags", [])]
     for cell in checks:
-        assert f"{cell.metadata['curvlib']['checker']}: passed" in _outputs(cell), _outputs(cell)[:500]
+        assert f"{cell.metadata['curvlib']['checker']}: passed" in _notebooks.outputs(cell), _notebooks.outputs(cell)[:500]

@@ -2,11 +2,12 @@
 
 import os
 import pathlib
-import shutil
 import subprocess
 import sys
 
 import pytest
+
+from ._browser import ARGS, chromium_path  # the book tests import chromium_path from here too
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 HTML = ROOT / "_build" / "html"
@@ -61,14 +62,6 @@ def student_book(built_book):
     return ROOT / "_build" / "student" / "_build" / "html"
 
 
-def chromium_path():
-    for name in ("chromium", "chromium-browser", "google-chrome"):
-        path = shutil.which(name)
-        if path:
-            return path
-    return None
-
-
 @pytest.fixture(scope="session")
 def pw():
     """The one Playwright driver of the session (a second sync driver cannot start while one runs)."""
@@ -86,10 +79,7 @@ def browser(tmp_path_factory, pw):
     if exe is None:
         pytest.fail("Chromium is not installed: run `make test`, which installs it", pytrace=False)
     profile = tmp_path_factory.mktemp("chromium-profile")
-    args = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-            "--disable-background-networking", "--disable-component-update", "--disable-sync",
-            "--use-gl=swiftshader", "--enable-unsafe-swiftshader"]
     context = pw.chromium.launch_persistent_context(str(profile), executable_path=exe, headless=True,
-                                                    args=args, viewport={"width": 1200, "height": 900})
+                                                    args=ARGS, viewport={"width": 1200, "height": 900})
     yield context
     context.close()

@@ -9,13 +9,12 @@ a page asks for anything from the network, or our own JavaScript reports an
 error. Screenshots land in _build/screenshots/.
 """
 
-import io
 import pathlib
 import re
 
-import numpy as np
 import pytest
 
+from ._browser import blank
 from .conftest import SHOTS
 
 pytestmark = pytest.mark.book
@@ -68,14 +67,6 @@ def test_every_figure_cell_shows_a_figure(built_book):
         assert images >= _figure_cells(page), f"{page}: {_figure_cells(page)} figure cells but {images} images"
 
 
-def _blank(png_bytes):
-    """True if an image is (nearly) one flat colour."""
-    from PIL import Image
-
-    img = np.asarray(Image.open(io.BytesIO(png_bytes)).convert("L"), dtype=float)
-    return img.size == 0 or img.std() < 2.0
-
-
 @pytest.mark.parametrize("page", pages())
 def test_page_renders_offline(built_book, browser, page):
     SHOTS.mkdir(parents=True, exist_ok=True)
@@ -110,7 +101,7 @@ def test_page_renders_offline(built_book, browser, page):
         img.scroll_into_view_if_needed()
         ok = img.evaluate("e => e.complete && e.naturalWidth > 0")
         assert ok, f"{page}: image {i} ({img.get_attribute('src')}) did not load"
-        assert not _blank(img.screenshot()), f"{page}: image {i} is blank"
+        assert not blank(img.screenshot()), f"{page}: image {i} is blank"
 
     # widgets: none in the static book (without a kernel an ipywidget moves but redraws nothing; the live ones
     # stay in the notebooks, and tests/book/test_static_controls.py drives the scrubbers that replace them)
@@ -134,7 +125,7 @@ def test_page_renders_offline(built_book, browser, page):
         frame.wait_for_selector("body[data-ready='1'] canvas", timeout=30000)
         tab.wait_for_timeout(500)
         before = frame_el.screenshot()
-        assert not _blank(before), f"{page}: 3D view {i} is blank"
+        assert not blank(before), f"{page}: 3D view {i} is blank"
         box = frame_el.bounding_box()
         cx, cy = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
         tab.mouse.move(cx, cy)

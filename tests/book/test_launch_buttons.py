@@ -17,7 +17,7 @@ import sys
 
 import pytest
 
-from .test_strictness import _build
+from ._tiny_book import build
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 pytestmark = pytest.mark.book
@@ -31,7 +31,7 @@ def test_launch_buttons(tmp_path):
     env = dict(os.environ, CURVLIB_REPOSITORY_URL="https://github.com/owner/curvlib")
     env.pop("CURVLIB_NOTEBOOKS_BRANCH", None)
     env.pop("CURVLIB_REPOSITORY_BRANCH", None)
-    code, log = _build(tmp_path / "with", "", env)
+    code, log = build(tmp_path / "with", "", env)
     assert code == 0, log[-3000:]
     links = _links((tmp_path / "with" / "_build" / "html" / "book" / "intro.html").read_text())
     assert links == {
@@ -39,7 +39,7 @@ def test_launch_buttons(tmp_path):
         "https://colab.research.google.com/github/owner/curvlib/blob/notebooks/book/intro.ipynb",
     }, links
     env = {k: v for k, v in os.environ.items() if not k.startswith("CURVLIB_")}
-    code, log = _build(tmp_path / "without", "", env)
+    code, log = build(tmp_path / "without", "", env)
     assert code == 0, log[-3000:]
     html = (tmp_path / "without" / "_build" / "html" / "book" / "intro.html").read_text()
     assert not _links(html) and "launch-buttons" not in html

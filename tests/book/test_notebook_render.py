@@ -16,6 +16,7 @@ import sys
 
 import pytest
 
+from ._browser import export
 from .conftest import chromium_path
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -26,8 +27,6 @@ pytestmark = pytest.mark.book
 PAGES = sorted(p.stem for p in (ROOT / "book").glob("*.md"))
 ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
         "--disable-component-update", "--disable-sync"]
-MATHJAX3 = ("<script>window.MathJax = {tex: {inlineMath: [['$', '$'], ['\\\\(', '\\\\)']], "
-            "displayMath: [['$$', '$$'], ['\\\\[', '\\\\]']], processEscapes: true, tags: 'ams'}};</script>")
 
 
 @pytest.fixture(scope="module")
@@ -41,23 +40,10 @@ def tab(tmp_path_factory, pw):
     context.close()
 
 
-def _export(nb, path):
-    from nbconvert import HTMLExporter
-
-    mathjax = (ROOT / "_vendor" / "mathjax" / "tex-svg-full.js")
-    if not mathjax.exists():
-        pytest.fail("run `make vendor` first (the vendored MathJax is missing)", pytrace=False)
-    body, _ = HTMLExporter(template_name="lab", mathjax_url=mathjax.as_uri()).from_notebook_node(nb)
-    # nbconvert configures MathJax 2; JupyterLab runs MathJax 3 with $-delimiters: configure it that way
-    body = body.replace(f'<script src="{mathjax.as_uri()}">', MATHJAX3 + f'<script src="{mathjax.as_uri()}">', 1)
-    path.write_text(body, encoding="utf-8")
-    return path
-
-
 @pytest.mark.parametrize("page", PAGES)
 def test_notebook_markdown_renders_like_jupyterlab(tab, tmp_path, page):
     nb = curvlib_notebook.page_to_notebook(ROOT / "book" / f"{page}.md", curvlib_notebook.Book(ROOT))
-    html = _export(nb, tmp_path / f"{page}.html")
+    html = export(nb, tmp_path / f"{page}.html")
     tab.goto(html.as_uri(), wait_until="load")
     tab.wait_for_function("() => window.MathJax && MathJax.startup && MathJax.startup.promise", timeout=30000)
     tab.evaluate("() => MathJax.startup.promise")

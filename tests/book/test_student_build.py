@@ -6,7 +6,6 @@ the student notebooks; none may appear. The reader edition, by contrast,
 must contain them (so the search can fail).
 """
 
-import importlib.util
 import json
 import pathlib
 import re
@@ -15,29 +14,10 @@ import sys
 
 import pytest
 
+from ._solutions import solution_lines
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 pytestmark = pytest.mark.book
-
-spec = importlib.util.spec_from_file_location("student_edition", ROOT / "scripts" / "student_edition.py")
-student_edition = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(student_edition)
-
-
-def solution_lines():
-    """{page: [distinctive lines that only a solution contains]}."""
-    found = {}
-    for page in sorted((ROOT / "book").glob("*.md")):
-        text = page.read_text()
-        stripped, n = student_edition.strip_solutions(text)
-        if not n:
-            continue
-        kept = set(stripped.splitlines())
-        lines = [l.strip() for l in text.splitlines() if l not in kept]
-        lines = [l for l in lines if len(l) >= 30 and not l.startswith(("```", ":::", ":class:", ":label:", "#"))
-                 and not re.search(r"[$\\&<>]", l) and l not in stripped]  # only what solutions alone contain
-        found[page.stem] = lines
-    return found
-
 
 @pytest.fixture(scope="module")
 def student_build(built_book, student_book):

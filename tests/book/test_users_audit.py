@@ -29,7 +29,8 @@ import re
 
 import pytest
 
-from .test_as_users_see_it import ARGS, check_download, check_phone, check_view_respects_the_page
+from .. import _notebooks
+from ._browser import ARGS, blank, check_download, check_phone, check_view_respects_the_page, export
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 pytestmark = pytest.mark.book
@@ -257,7 +258,7 @@ def test_typed_search(editions, plain, edition):
 
 
 def test_student_download_menu_delivers_the_student_notebook(editions, plain, tmp_path):
-    from .test_student_build import solution_lines
+    from ._solutions import solution_lines
 
     needles = solution_lines()["exercises"]
     context = plain()
@@ -282,12 +283,6 @@ def test_student_3d_view_lets_the_page_scroll(editions, plain):
 # ----------------------------------------------------------------------------- notebooks outside the book
 
 
-def _blank(png):
-    from .test_book import _blank as blank
-
-    return blank(png)
-
-
 def check_exported_views(context, html_path):
     """Open nbconvert's HTML of an executed notebook offline: every 3D view draws, and turns when dragged."""
     problems = []
@@ -302,7 +297,7 @@ def check_exported_views(context, html_path):
         view.element_handle().content_frame().wait_for_selector("body[data-ready='1'] canvas", timeout=30000)
         tab.wait_for_timeout(300)
         before = view.screenshot()
-        assert not _blank(before), f"3D view {i} of the exported notebook is blank"
+        assert not blank(before), f"3D view {i} of the exported notebook is blank"
         box = view.bounding_box()
         cx, cy = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
         tab.mouse.move(cx, cy)
@@ -321,9 +316,6 @@ def test_a_3d_view_shows_in_the_exported_notebook(plain, tmp_path):
     """A cell that calls interactive_view(), run by a kernel in an empty folder, exported by nbconvert (lab)."""
     import nbformat
 
-    from tests.test_notebooks import _execute
-
-    from .test_notebook_render import _export
 
     folder = tmp_path / "empty"
     folder.mkdir()
@@ -332,9 +324,9 @@ def test_a_3d_view_shows_in_the_exported_notebook(plain, tmp_path):
         "import curvlib, curvlib.plotting\ns = curvlib.shapes.icosphere(2)\n"
         "curvlib.plotting.interactive_view(s.V, s.F, s.V[:, 2], name='audit', title='z', caption='a sphere')")],
         metadata={"kernelspec": {"name": "python3", "display_name": "Python 3", "language": "python"}}), path)
-    nb = _execute(path)
+    nb = _notebooks.execute(path)
     assert [p.name for p in folder.iterdir()] == ["view.ipynb"], "the view wrote files beside the notebook"
-    check_exported_views(plain(), _export(nb, tmp_path / "view.html"))
+    check_exported_views(plain(), export(nb, tmp_path / "view.html"))
 
 
 @pytest.fixture(scope="module")
@@ -357,12 +349,11 @@ def student_runs(request, student_root, tmp_path_factory):
     kernel, two kernels at a time (the machine has two cores): {page: (path, executed notebook or exception)}."""
     from concurrent.futures import ThreadPoolExecutor
 
-    from tests.test_notebooks import _copy_out, _execute
 
     def run(page):
-        path = _copy_out(student_root, tmp_path_factory.mktemp(page), page)
+        path = _notebooks.copy_out(student_root, tmp_path_factory.mktemp(page), page)
         try:
-            return page, (path, _execute(path))
+            return page, (path, _notebooks.execute(path))
         except Exception as exc:  # noqa: BLE001 - reported by the test of that page
             return page, (path, exc)
 
@@ -377,9 +368,6 @@ def student_runs(request, student_root, tmp_path_factory):
 def test_every_student_notebook_runs_copied_out(student_runs, plain, tmp_path, page):
     """Copied into an empty folder, run top to bottom in a fresh kernel: no error, nothing on stderr, the
     check cells say "not implemented yet", every 3D view is embedded and shows in nbconvert's HTML."""
-    from tests.test_notebooks import _outputs
-
-    from .test_notebook_render import _export
 
     path, nb = student_runs[page]
     if isinstance(nb, BaseException):
@@ -388,16 +376,16 @@ def test_every_student_notebook_runs_copied_out(student_runs, plain, tmp_path, p
     assert not stderr, f"{page}: the notebook writes to stderr: {stderr[:2]}"
     for cell in nb.cells:
         if "curvlib-check" in cell.metadata.get("tags", []):
-            assert "not implemented yet" in _outputs(cell), _outputs(cell)[:300]
-    views = [c for c in nb.cells if "curvlib-3d" in _outputs(c)]
+            assert "not implemented yet" in _notebooks.outputs(cell), _notebooks.outputs(cell)[:300]
+    views = [c for c in nb.cells if "curvlib-3d" in _notebooks.outputs(c)]
     for cell in views:
-        assert "srcdoc=" in _outputs(cell) and 'src="../views/' not in _outputs(cell), f"{page}: a view links a file"
+        assert "srcdoc=" in _notebooks.outputs(cell) and 'src="../views/' not in _notebooks.outputs(cell), f"{page}: a view links a file"
     assert not (path.parent / "views").exists(), f"{page}: the notebook wrote a views/ folder beside itself"
     if views:
         # glued values JupyterLab cannot show are test_glued_values_show_in_jupyterlab's business: left out here
         for cell in nb.cells:
             cell["outputs"] = [o for o in cell.get("outputs", []) if not _papermill_only(o)]
-        check_exported_views(plain(), _export(nb, tmp_path / f"{page}.html"))
+        check_exported_views(plain(), export(nb, tmp_path / f"{page}.html"))
 
 
 # the output types JupyterLab renders out of the box; an output with none of them shows as
@@ -418,7 +406,6 @@ def test_glued_values_show_in_jupyterlab(tmp_path):
 
     import nbformat
 
-    from tests.test_notebooks import _execute
 
     sys.path.insert(0, str(ROOT / "book" / "_ext"))
     import curvlib_notebook
@@ -429,7 +416,7 @@ def test_glued_values_show_in_jupyterlab(tmp_path):
     nbformat.write(nbformat.v4.new_notebook(cells=[curvlib_notebook._setup_cell(None), nbformat.v4.new_code_cell(
         'from myst_nb import glue\nglue("gap", "17.7", display=False)\nprint("done")')],
         metadata={"kernelspec": {"name": "python3", "display_name": "Python 3", "language": "python"}}), path)
-    nb = _execute(path)
+    nb = _notebooks.execute(path)
     assert "done" in "".join(o.get("text", "") for o in nb.cells[1].outputs), "the glue cell did not run"
     unshown = [sorted(o["data"]) for c in nb.cells for o in c.get("outputs", []) if _papermill_only(o)]
     assert not unshown, f"outputs JupyterLab shows as 'No renderer could be found': {unshown}"
