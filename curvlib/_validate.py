@@ -50,12 +50,14 @@ def count(n, singular, plural=None):
 
 
 def mesh_arg(V, F):
-    """``(V, F)`` as given, or, with F omitted (None), the arrays of the mesh object V (:func:`as_mesh`:
-    a trimesh or PyVista mesh, a ``(V, F)`` pair, a path), so that every curvature function takes both."""
-    if F is None:
-        from .as_mesh import as_mesh
+    """``(V, F)`` as given, or, with F omitted (None), the arrays of the mesh object V (as :func:`as_mesh`:
+    a trimesh or PyVista mesh, a ``(V, F)`` pair, a path), so that every curvature function takes both.
 
-        return as_mesh(V)
+    The arrays are for the caller's one ``check_mesh(*mesh_arg(V, F))``: they are not checked here."""
+    if F is None:
+        from ._mesh_objects import mesh_arrays
+
+        return mesh_arrays(V)   # for the caller's check_mesh
     if not isinstance(V, (np.ndarray, list, tuple)) and (hasattr(V, "faces") or hasattr(V, "vertices")):
         raise MeshError(f"V is a {type(V).__module__}.{type(V).__name__} mesh object and F is {F!r}: with a mesh "
                         "object omit F and give the other options by keyword (e.g. kind='barycentric', weighting='max'), "

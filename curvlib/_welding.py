@@ -6,7 +6,9 @@ The kernels of :func:`curvlib.merge_vertices`, shared with the readers
 
 import numpy as np
 
-__all__ = ["exact_groups", "groups_within", "renumber"]
+from ._validate import MeshError
+
+__all__ = ["check_tolerance", "exact_groups", "groups_within", "renumber", "weld"]
 
 MIX = (np.uint64(0x9E3779B97F4A7C15), np.uint64(0xC2B2AE3D27D4EB4F), np.uint64(0x165667B19E3779F9))
 
@@ -107,3 +109,23 @@ def renumber(rep):
     is_rep = rep == np.arange(n)
     new = np.cumsum(is_rep) - 1
     return new[rep], np.flatnonzero(is_rep)
+
+
+def check_tolerance(tol):
+    """The welding distance `tol` as a float, or a MeshError unless it is non-negative and finite."""
+    try:
+        tol = float(tol)
+    except (TypeError, ValueError):
+        raise MeshError(f"tol must be a non-negative distance; got {tol!r}") from None
+    if not (tol >= 0 and np.isfinite(tol)):
+        raise MeshError(f"tol must be a non-negative finite distance; got {tol!r}")
+    return tol
+
+
+def weld(V, F, tol):
+    """``(V, F, vertex_map)`` with the vertices within `tol` (exact duplicates for 0) welded; inputs checked."""
+    rep = exact_groups(V)[0] if tol == 0 else groups_within(V, tol)
+    vmap, keep = renumber(rep)
+    if len(keep) == len(V):
+        return V, F, vmap
+    return V[keep], vmap[F], vmap

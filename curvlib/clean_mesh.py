@@ -6,6 +6,7 @@ import numpy as np
 
 from . import _tol
 from ._validate import check_face_array, check_vertices
+from ._welding import check_tolerance, weld
 from .check_mesh import MeshError
 
 __all__ = ["clean_mesh", "CleanMesh"]
@@ -78,8 +79,6 @@ def clean_mesh(V, F, *, merge=True, tol=0.0, drop_repeated=True, drop_zero_area=
     >>> len(c.V), c.F.tolist(), c.vertex_map.tolist(), c.kept_faces.tolist()
     (4, [[0, 1, 2], [0, 2, 3]], [0, 1, 2, 0, 2, 3, -1], [0, 1])
     """
-    from .merge_vertices import merge_vertices
-
     V = check_vertices(V)
     F = check_face_array(F)
     n = len(V)
@@ -88,7 +87,7 @@ def clean_mesh(V, F, *, merge=True, tol=0.0, drop_repeated=True, drop_zero_area=
         raise MeshError(f"F references vertex {int(F[f].max())} (face {f}: {F[f].tolist()}), but V has only {n} vertices")
     vmap = np.arange(n)
     if merge:
-        V, F, vmap = merge_vertices(V, F, tol=tol)
+        V, F, vmap = weld(V, F, check_tolerance(tol))   # merge_vertices of the checked arrays
     kept = np.arange(len(F))
     steps = []
     if drop_repeated and len(F):

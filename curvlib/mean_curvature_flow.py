@@ -322,7 +322,7 @@ class MeanCurvatureFlow:
         A = float(a.sum())
         if not A > 0:
             raise self._error(k, "the total area collapsed to 0", np.arange(len(self.F)), X)
-        m = mass(check_vertices(Y), self.F, "mixed").diagonal()
+        m = mass(Y, self.F, "mixed").diagonal()   # Y: finite positions this step computed
         c = (m[:, None] * Y).sum(axis=0) / m.sum()
         if self.normalize == "area":
             s = np.sqrt(self._A0 / A)
@@ -552,7 +552,7 @@ def mean_curvature_flow(V, F=None, *, dt, steps, scheme="implicit", normalize=No
                       "called freeze_operator=...; to hold vertices in place use fixed_vertices=...",
                       DeprecationWarning, stacklevel=2)
         freeze_operator = fixed
-    V, F = check_mesh(*mesh_arg(V, F))
+    V, F = mesh_arg(V, F)   # checked once, by MeanCurvatureFlow
     flow = MeanCurvatureFlow(V, F, scheme=scheme, dt=dt, normalize=normalize, freeze_operator=freeze_operator,
                              fixed_vertices=fixed_vertices, on_degenerate=on_degenerate)
     X = flow.run(V, steps, return_steps=return_steps, progress=progress, _stacklevel=3)

@@ -5,7 +5,7 @@ from typing import NamedTuple
 import numpy as np
 
 from ._validate import check_face_array, check_vertices
-from ._welding import exact_groups, groups_within, renumber
+from ._welding import check_tolerance, weld
 from ._welding import exact_groups as _exact_groups, renumber as _renumber  # noqa: F401  (transition: read_mesh's old import)
 from .check_mesh import MeshError
 
@@ -85,14 +85,4 @@ def merge_vertices(V, F, tol=0.0):
     if len(F) and F.max() >= len(V):
         f = int(np.flatnonzero((F >= len(V)).any(axis=1))[0])
         raise MeshError(f"F references vertex {int(F[f].max())} (face {f}: {F[f].tolist()}), but V has only {len(V)} vertices")
-    try:
-        tol = float(tol)
-    except (TypeError, ValueError):
-        raise MeshError(f"tol must be a non-negative distance; got {tol!r}") from None
-    if not (tol >= 0 and np.isfinite(tol)):
-        raise MeshError(f"tol must be a non-negative finite distance; got {tol!r}")
-    rep = exact_groups(V)[0] if tol == 0 else groups_within(V, tol)
-    vmap, keep = renumber(rep)
-    if len(keep) == len(V):
-        return MergedVertices(V, F, vmap)
-    return MergedVertices(V[keep], vmap[F], vmap)
+    return MergedVertices(*weld(V, F, check_tolerance(tol)))

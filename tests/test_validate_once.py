@@ -80,6 +80,60 @@ def test_flow_setup_checks_once(sphere):
         assert _check_mesh_calls(curvlib.MeanCurvatureFlow, V, F, dt=1e-4, scheme=scheme, freeze_operator=True) == 1
 
 
+def test_mean_curvature_flow_checks_once(sphere, cap):
+    # the function resolves the mesh and hands it to MeanCurvatureFlow, which checks it (was twice)
+    for V, F in (sphere, cap):
+        assert _check_mesh_calls(curvlib.mean_curvature_flow, V, F, dt=1e-4, steps=2) == 1
+        assert _check_mesh_calls(curvlib.mean_curvature_flow, (V, F), dt=1e-4, steps=2, normalize="area") == 1
+
+
+@pytest.mark.parametrize("normalize", [None, "area", "volume"])
+def test_a_flow_step_checks_its_positions_once(sphere, normalize):
+    # a step takes positions X (a public call): it checks them once and builds M and L on shared
+    # corners with the kernels (was mass_matrix + cotan_laplacian: two check_mesh per step, three
+    # with normalize)
+    V, F = sphere
+    flow = curvlib.MeanCurvatureFlow(V, F, dt=1e-4, normalize=normalize)
+    module = sys.modules["curvlib.mean_curvature_flow"]
+    with mock.patch.object(module, "check_vertices", wraps=module.check_vertices) as spy:
+        counted = _check_mesh_calls(flow.step, V)
+    assert (counted, spy.call_count) == (0, 1)
+
+
+def _pair_and_object(V, F):
+    class Duck:   # anything with .vertices and .faces is a mesh object (trimesh style)
+        vertices, faces = V, F
+
+    return (V, F), Duck()
+
+
+def test_mesh_objects_are_checked_once(sphere):
+    # f(mesh): the mesh object becomes arrays (as as_mesh does) and the function's check_mesh is the
+    # only one (as_mesh's own check ran before it: twice per call)
+    V, F = sphere
+    names = [name for name in _mesh_functions() if inspect.signature(getattr(curvlib, name)).parameters["F"].default is None
+             and name != "curvature"]   # PENDING: curvature() converts with as_mesh (checked) and checks again
+    assert "gaussian_curvature" in names and "vertex_areas" in names
+    counts = {(name, type(mesh).__name__): _check_mesh_calls(getattr(curvlib, name), mesh)
+              for name in names for mesh in _pair_and_object(V, F)}
+    assert {key: c for key, c in counts.items() if c != 1} == {}
+    for mesh in _pair_and_object(V, F):
+        assert _check_mesh_calls(curvlib.as_mesh, mesh) == 1
+
+
+def test_clean_mesh_welds_without_validating_again(monkeypatch):
+    # clean_mesh checks V and F with its own rules once; the welding is merge_vertices' kernel, not
+    # merge_vertices (which would check V, F and tol again)
+    V = np.array([[0., 0, 0], [1, 0, 0], [1, 1, 0], [0, 0, 0], [1, 1, 0], [0, 1, 0]])
+    F = np.array([[0, 1, 2], [3, 4, 5]])
+    clean, merge = sys.modules["curvlib.clean_mesh"], sys.modules["curvlib.merge_vertices"]
+    with mock.patch.object(clean, "check_vertices", wraps=clean.check_vertices) as own, \
+            mock.patch.object(merge, "check_vertices", wraps=merge.check_vertices) as merges:
+        out = curvlib.clean_mesh(V, F)
+    assert (own.call_count, merges.call_count) == (1, 0)
+    assert len(out.V) == 4 and out.F.tolist() == [[0, 1, 2], [0, 2, 3]]
+
+
 # public functions that take (V, F) but validate V with their own rules instead of check_mesh
 # (they repair meshes that check_mesh would reject)
 _OWN_VALIDATION = {"merge_vertices", "clean_mesh"}
