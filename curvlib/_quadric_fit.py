@@ -3,14 +3,7 @@
 import numpy as np
 
 from . import _tol
-
-
-def dot3(a, b):
-    """Dot product over the first axis (coordinates first), as :func:`curvlib._corners.dot3`."""
-    out = a[0] * b[0]
-    out += a[1] * b[1]
-    out += a[2] * b[2]
-    return out
+from ._cm import cross, dot, edges
 
 
 def angle_normals(V, F, normals=True):
@@ -26,27 +19,17 @@ def angle_normals(V, F, normals=True):
     n = len(V)
     VT = np.ascontiguousarray(V.T)
     FT = np.ascontiguousarray(F.T)
-    e = np.empty((3, 3, len(F)))   # e[k, i] = coordinate k of P[i+1] - P[i]
-    for k in range(3):
-        p0, p1, p2 = VT[k][FT[0]], VT[k][FT[1]], VT[k][FT[2]]
-        np.subtract(p1, p0, out=e[k, 0])
-        np.subtract(p2, p1, out=e[k, 1])
-        np.subtract(p0, p2, out=e[k, 2])
-    l2 = dot3(e, e)                 # (3, m) squared side lengths
+    e = edges(VT, FT, slice(None))   # e_i opposite corner i (curvlib._cm)
+    l2 = np.array([dot(e[2], e[2]), dot(e[0], e[0]), dot(e[1], e[1])])   # |p1-p0|^2, |p2-p1|^2, |p0-p2|^2
     h = float(np.sqrt(l2).mean())
     if not normals:
         return None, h
-    # corner i: a = e_i, b = -e_{i-1}; the face normal a x b at corner 0, as curvlib._corners orders it
-    a, b = e[:, 0], -e[:, 2]
-    c = np.empty((3, len(F)))
-    np.subtract(a[1] * b[2], a[2] * b[1], out=c[0])
-    np.subtract(a[2] * b[0], a[0] * b[2], out=c[1])
-    np.subtract(a[0] * b[1], a[1] * b[0], out=c[2])
-    cn = np.sqrt(dot3(c, c))
-    ok = ~(cn <= _tol.DEGENERATE * np.max(l2, axis=0))   # curvlib._degenerate.degenerate_faces
-    cos = np.empty((3, len(F)))       # a . b = -e_i . e_{i-1} at the three corners
+    c = np.array(cross(e[1], e[2]))   # (p1 - p0) x (p2 - p0)
+    cn = np.sqrt(dot(c, c))
+    ok = ~_tol.degenerate(cn, np.max(l2, axis=0))
+    cos = np.empty((3, len(F)))       # the corners' cosine numerators -(e_{i+1} . e_{i+2})
     for i in range(3):
-        cos[i] = -dot3(e[:, i], e[:, i - 1])
+        cos[i] = -dot(e[(i + 2) % 3], e[(i + 1) % 3])
     theta = np.arctan2(cn, cos)       # interior angles (3, m)
     theta *= ok                       # degenerate faces are skipped
     unit = c / np.where(ok, cn, 1.0)
@@ -55,8 +38,8 @@ def angle_normals(V, F, normals=True):
     for k in range(3):
         N[k] = np.bincount(f, weights=(theta * unit[k]).ravel(), minlength=n)
     total = np.bincount(f, weights=theta.ravel(), minlength=n)   # the weights' norms (|unit| = 1)
-    norm = np.sqrt(dot3(N, N))
-    good = norm > 1e-14 * total
+    norm = np.sqrt(dot(N, N))
+    good = norm > _tol.NORMAL_CANCEL * total
     N *= np.where(good, 1.0 / np.where(good, norm, 1.0), 0.0)
     out = np.ascontiguousarray(N.T)
     return out, h
