@@ -1,4 +1,11 @@
-"""The one ``area=`` vocabulary of the curvature functions, and the dual cells and corner areas it names."""
+"""The one ``area=`` vocabulary of the curvature functions, and the dual cells and corner areas it names (private toolkit).
+
+:func:`corner_areas_block` is the one implementation of the mixed, barycentric
+and circumcentric corner areas, on a block of faces in the edge convention of
+:mod:`curvlib._cm` (``e_i`` opposite corner i); every kernel that needs them
+(:mod:`curvlib._cotan_kh`, :mod:`curvlib._rusink_core`, :func:`curvlib.corner_areas`)
+calls it.
+"""
 
 import numpy as np
 
@@ -27,6 +34,40 @@ def check_area(area):
                     "triangle, as trimesh2)")
 
 
+def corner_areas_block(d, cn, l2, ok, kind):
+    """The three (b,) corner areas of a block of faces, ``[C_0, C_1, C_2]``, for a canonical `kind` but voronoi.
+
+    `d[i]` is corner i's cosine numerator ``-(e_{i+1} . e_{i+2})`` (unused for
+    barycentric), `cn` the doubled areas ``|e1 x e2|``, `l2[i]` the squared
+    length ``|e_i|^2`` of the edge opposite corner i, `ok` the non-degenerate
+    faces (:func:`curvlib._tol.degenerate`); degenerate faces give 0 to every
+    corner. Circumcentric: ``C_i = (|e_{i+1}|^2 cot_{i+1} + |e_{i+2}|^2 cot_{i+2}) / 8``
+    (the part of the Voronoi cell of corner i inside the face); mixed (Meyer et
+    al. 2003): that, except in an obtuse face, which gives half its area to the
+    obtuse corner and a quarter to each other corner.
+    """
+    area = 0.5 * cn
+    if kind == "barycentric":
+        C = area / 3.0
+        C = np.where(ok, C, 0.0)
+        return [C, C.copy(), C.copy()]
+    cot = [x / np.where(ok, cn, 1.0) for x in d]
+    C = []
+    for i in range(3):
+        j, k = (i + 2) % 3, (i + 1) % 3
+        c = l2[j] * cot[j]
+        c += l2[k] * cot[k]
+        c /= 8.0
+        C.append(c)
+    if kind == "mixed":
+        obtuse = [x < 0 for x in d]
+        any_obtuse = obtuse[0] | obtuse[1] | obtuse[2]
+        if any_obtuse.any():
+            half, quarter = area / 2.0, area / 4.0
+            C = [np.where(any_obtuse, np.where(obtuse[i], half, quarter), C[i]) for i in range(3)]
+    return [np.where(ok, c, 0.0) for c in C]
+
+
 def corner_area_array(V, F, kind):
     """(m, 3) corner areas of a checked mesh for a canonical `kind`."""
     if kind == "voronoi":
@@ -39,10 +80,7 @@ def corner_area_array(V, F, kind):
 
 
 def dual_areas(V, F, c, n, kind):
-    """(n,) vertex areas for a canonical `kind` (`c`: the mesh's precomputed corners)."""
-    if kind == "voronoi":
-        C = corner_area_array(V, F, kind)
-        return np.bincount(F.ravel(), weights=C.ravel(), minlength=n)
-    from .vertex_areas import _vertex_areas
+    """(n,) vertex areas of a checked mesh for a canonical `kind` (`c`, the mesh's corners, is not needed)."""
+    from ._cotan_kh import vertex_area_sums
 
-    return _vertex_areas(c, F, n, kind)
+    return vertex_area_sums(V, F, kind)

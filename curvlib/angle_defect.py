@@ -2,10 +2,10 @@
 
 import numpy as np
 
+from ._cotan_kh import cotan_kh
 from .boundary_vertices import boundary_vertices
 from .check_mesh import MeshError, check_mesh, _mesh_arg
-from ._corners import corners
-from .internal_angles import _internal_angles, internal_angles_intrinsic
+from .internal_angles import internal_angles_intrinsic
 
 __all__ = ["angle_defect", "angle_defect_intrinsic"]
 
@@ -76,7 +76,7 @@ def angle_defect(V, F=None):
     1.0
     """
     V, F = check_mesh(*_mesh_arg(V, F))
-    return _defect(_internal_angles(corners(V, F)).T, F, len(V))
+    return cotan_kh(V, F, h=None, integrated=True)[0]
 
 
 def angle_defect_intrinsic(l_sq, F, n=None):

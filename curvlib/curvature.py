@@ -5,10 +5,7 @@ import numpy as np
 from ._tensor_frames import Curvature
 from .check_mesh import MeshError, check_mesh
 from ._cotan_kh import cotan_kh
-from .gaussian_curvature import gaussian_curvature
-from .mean_curvature import mean_curvature
 from ._areas import AREA_KINDS, check_area
-from .vertex_areas import VERTEX_AREA_KINDS
 
 __all__ = ["curvature", "Curvature", "METHODS", "AREA_KINDS"]
 
@@ -19,14 +16,8 @@ METHODS = ("cotan", "dihedral", "taubin", "rusinkiewicz", "quadric", "normal_cyc
 def _from_hk(V, F, method, area="mixed"):
     from .principal_curvatures_from_hk import principal_curvatures_from_hk
 
-    area = check_area(area)
-    if area in VERTEX_AREA_KINDS:
-        # the same values as the two public calls below, in one fused pass over the
-        # faces (V, F already checked by curvature(), so F is not empty)
-        K, H = cotan_kh(V, F, area, h=method)
-    else:   # area="voronoi", which the fused pass does not compute
-        H = mean_curvature(V, F, method=method, area=area)
-        K = gaussian_curvature(V, F, area=area)
+    # gaussian_curvature and mean_curvature in one pass over the faces (V, F checked by curvature())
+    K, H = cotan_kh(V, F, check_area(area), h=method)
     k = principal_curvatures_from_hk(H, K)   # K and H are NaN at unreferenced vertices, so kmin and kmax too
     nan = np.full((len(V), 3), np.nan)
     return Curvature(K, H, k.kmin, k.kmax, nan, nan.copy())

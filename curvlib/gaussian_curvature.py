@@ -1,13 +1,8 @@
 """Discrete Gaussian curvature from the angle defect."""
 
-import numpy as np
-
-from ._corners import corners
-from .angle_defect import _defect
+from ._areas import check_area
+from ._cotan_kh import cotan_kh
 from .check_mesh import check_mesh, _mesh_arg
-from .internal_angles import _internal_angles
-from ._areas import check_area, dual_areas
-from .vertex_areas import _referenced_with_area
 
 __all__ = ["gaussian_curvature"]
 
@@ -76,16 +71,4 @@ def gaussian_curvature(V, F=None, *, integrated=False, area="mixed"):
     V, F = check_mesh(*_mesh_arg(V, F))
     if not integrated:
         area = check_area(area)
-    return _gaussian_curvature(V, F, integrated, area, corners(V, F))
-
-
-def _gaussian_curvature(V, F, integrated, area, c):
-    """:func:`gaussian_curvature` of a checked mesh from its corners `c` (`area` canonical if used)."""
-    defect = _defect(_internal_angles(c).T, F, len(V))
-    if integrated:
-        return defect
-    A = dual_areas(V, F, c, len(V), area)
-    referenced = _referenced_with_area(F, A, area)
-    K = np.full(len(V), np.nan)   # NaN stays only at unreferenced vertices
-    K[referenced] = defect[referenced] / A[referenced]
-    return K
+    return cotan_kh(V, F, area, h=None, integrated=integrated)[0]

@@ -1,15 +1,8 @@
 """Discrete mean curvature at the vertices: cotangent (area gradient) or dihedral (edge) formula."""
 
-import numpy as np
-
-from ._corners import corners, dot3
+from ._areas import check_area
+from ._cotan_kh import cotan_kh
 from .check_mesh import check_mesh, _mesh_arg, MeshError
-from ._dihedral_h import dihedral_hint
-from .cotan_laplacian import _area_gradient, _corner_cotangents
-from ._halfedge import check_oriented, edge_counts
-from ._areas import check_area, dual_areas
-from .vertex_areas import _referenced_with_area
-from ._normals import vertex_normals_cm
 
 __all__ = ["mean_curvature", "MEAN_CURVATURE_METHODS"]
 
@@ -115,23 +108,4 @@ def mean_curvature(V, F=None, *, method="cotan", integrated=False, area="mixed")
     V, F = check_mesh(*_mesh_arg(V, F))
     if not integrated:
         area = check_area(area)
-    return _mean_curvature(V, F, method, integrated, area, corners(V, F), edge_counts(F))
-
-
-def _mean_curvature(V, F, method, integrated, area, c, counts):
-    """:func:`mean_curvature` of a checked mesh from shared corners and ``edge_counts``."""
-    check_oriented(F, counts)
-    n = len(V)
-    if method == "cotan":
-        N = vertex_normals_cm(np.ascontiguousarray(V.T), np.ascontiguousarray(F.T), n, "max").T
-        cot, _ = _corner_cotangents(c)
-        Hint = 0.5 * dot3(_area_gradient(cot, c, F, n).T, N.T)
-    else:
-        Hint = dihedral_hint(np.ascontiguousarray(V.T), np.ascontiguousarray(F.T), n)
-    if integrated:
-        return Hint
-    A = dual_areas(V, F, c, n, area)
-    referenced = _referenced_with_area(F, A, area, "mean curvature")
-    H = np.full(n, np.nan)   # NaN stays only at unreferenced vertices
-    H[referenced] = Hint[referenced] / A[referenced]
-    return H
+    return cotan_kh(V, F, area, h=method, k=False, integrated=integrated)[1]

@@ -3,15 +3,15 @@
 import numpy as np
 
 from . import _tol
+from ._areas import corner_areas_block
 from ._corners import corner_sum, corners
-from .check_mesh import MeshError, _some, check_mesh, _mesh_arg
+from ._cotan_kh import vertex_area_sums
+from .check_mesh import MeshError, check_mesh, _mesh_arg
 
 __all__ = ["vertex_areas", "corner_areas", "VERTEX_AREA_KINDS"]
 
 #: The kinds of dual cell :func:`vertex_areas` knows.
 VERTEX_AREA_KINDS = ("mixed", "barycentric", "circumcentric")
-
-_NEXT1, _NEXT2 = [1, 2, 0], [2, 0, 1]  # column i -> i+1, i+2 (np.roll(x, -1), np.roll(x, -2))
 
 
 def corner_areas(V, F=None, kind="mixed"):
@@ -64,34 +64,14 @@ def _corner_areas(c, kind):
     C = np.empty((3, m))
     for s in range(0, m, _BLOCK):
         e = min(m, s + _BLOCK)
-        C[:, s:e] = _corner_areas_block(c.dot[:, s:e], c.cross_norm[0, s:e], c.a2[:, s:e], kind)
+        cn = c.cross_norm[0, s:e]
+        l2 = c.a2[[1, 2, 0], s:e]   # |e_i|^2, the edge opposite corner i (a_i = e_{i+2})
+        ok = ~_tol.degenerate(cn, np.max(l2, axis=0))
+        C[:, s:e] = corner_areas_block(c.dot[:, s:e], cn, l2, ok, kind)
     return C
 
 
 _BLOCK = 1 << 15
-
-
-def _corner_areas_block(dot, cross2, l_sq, kind):
-    """Corner areas of some faces: ``dot[i]`` = a_i . b_i, ``cross2`` = |a x b|, ``l_sq[i]`` = |a_i|^2 (each (3, k) or (k,))."""
-    area = 0.5 * cross2
-    scale = np.max(l_sq, axis=0)
-    degenerate = cross2 <= _tol.DEGENERATE * scale
-    if kind == "barycentric":
-        C = np.repeat(area[None, :] / 3.0, 3, axis=0)
-    else:
-        safe = np.where(degenerate, 1.0, cross2)
-        cot = dot / safe  # cot of the angle at each corner
-        # corner i: edge (i, i+1) has the opposite angle at i+2, edge (i, i+2) at i+1
-        C = (l_sq * cot[_NEXT2] + l_sq[_NEXT2] * cot[_NEXT1]) / 8.0
-        if kind == "mixed":
-            obtuse = dot < 0
-            any_obtuse = obtuse.any(axis=0)
-            if any_obtuse.any():
-                fallback = np.where(obtuse, area / 2.0, area / 4.0)
-                C = np.where(any_obtuse, fallback, C)
-    if degenerate.any():
-        C[:, degenerate] = 0.0
-    return C
 
 
 def vertex_areas(V, F=None, kind="mixed"):
@@ -131,22 +111,7 @@ def vertex_areas(V, F=None, kind="mixed"):
     if kind not in VERTEX_AREA_KINDS:
         raise MeshError(f"unknown vertex area kind {kind!r}; choose one of {', '.join(VERTEX_AREA_KINDS)}")
     V, F = check_mesh(*_mesh_arg(V, F))
-    return _vertex_areas(corners(V, F), F, len(V), kind)
-
-
-def _referenced_with_area(F, A, kind, what="curvature"):
-    """The referenced vertices (an (n,) mask) of a mesh whose dual cells `A` are all positive there,
-    or the MeshError that names the vertices without (`what` names the pointwise quantity)."""
-    referenced = np.bincount(np.asarray(F).ravel(), minlength=len(A)) > 0
-    zero = referenced & ~(A > 0)
-    if zero.any():
-        raise MeshError(
-            f"vertices {_some(np.flatnonzero(zero))} have a {kind} dual cell of area <= 0, "
-            f"so their pointwise {what} is undefined ("
-            + ("all their faces are degenerate: drop those faces, e.g. with curvlib.clean_mesh, or use "
-               "integrated=True)" if kind == "mixed" else "use integrated=True, or the default area='mixed')")
-        )
-    return referenced
+    return vertex_area_sums(V, F, kind)
 
 
 def _vertex_areas(c, F, n, kind):

@@ -152,8 +152,10 @@ def test_rigid_motion_scale_and_orientation_invariance(name, rng):
     np.testing.assert_allclose(curvlib.angle_defect(W, F), d, rtol=0, atol=1e-13)
     # a power-of-two scale is exact in floating point, so the defect (dimensionless) is bit-identical
     np.testing.assert_array_equal(curvlib.angle_defect(0.125 * V, F), d)
-    # reversing every face flips the normals but not one angle: |a x b| = |b x a| exactly (measured 0)
-    np.testing.assert_array_equal(curvlib.angle_defect(V, F[:, ::-1]), d)
+    # reversing every face flips the normals but no angle; the rounding moves: a face's one cross
+    # product is formed from other edges, and its third angle (pi minus the other two) sits at
+    # another corner (measured max change 3.6e-15, 4 ulps of 2 pi)
+    np.testing.assert_allclose(curvlib.angle_defect(V, F[:, ::-1]), d, rtol=0, atol=1e-14)
     # a mirror image (improper rotation) too
     np.testing.assert_allclose(curvlib.angle_defect(V * [-1, 1, 1], F), d, rtol=0, atol=1e-13)
 

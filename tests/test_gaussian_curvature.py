@@ -100,8 +100,10 @@ def test_rigid_motion(rng):
 def test_orientation_does_not_change_the_sign():
     t = shapes.torus(n_major=24)
     K = curvlib.gaussian_curvature(t.V, t.F)
-    # same defects bit for bit; the areas sum their corner terms in another order (measured 4.4e-16 relative)
-    np.testing.assert_allclose(curvlib.gaussian_curvature(t.V, t.F[:, ::-1]), K, rtol=1e-14)
+    # the same defects to a few ulps of 2 pi (see test_angle_defect: measured 3.6e-15), the areas to
+    # rounding (their corner terms are summed in another order: measured 4.4e-16 relative)
+    A = curvlib.vertex_areas(t.V, t.F)
+    np.testing.assert_allclose(curvlib.gaussian_curvature(t.V, t.F[:, ::-1]) * A, K * A, rtol=0, atol=1e-14)
     assert K.max() > 0 > K.min()  # outer part convex, inner part saddle
 
 
