@@ -85,12 +85,13 @@ def _options(args, V, F):
 
 
 def _face_data(V, F, c):
-    from .face_areas import face_areas
-    from .face_normals import face_normals
+    """Per-face output columns of the mesh read_mesh checked (the kernels of face_areas and face_normals)."""
+    from ._corners import corners
+    from ._face_measures import areas, normals
 
-    N = face_normals(V, F)
+    N = normals(corners(V, F))
     with np.errstate(invalid="ignore"):
-        return {"area": face_areas(V, F), "normal": N, "K": c.K[F].mean(axis=1), "H": c.H[F].mean(axis=1)}
+        return {"area": areas(V, F), "normal": N, "K": c.K[F].mean(axis=1), "H": c.H[F].mean(axis=1)}
 
 
 def _flat(data):

@@ -3,10 +3,10 @@
 import numpy as np
 
 from .boundary_vertices import boundary_edge_count
+from ._angles import corner_angles
 from ._corners import corners
 from ._validate import mesh_arg
 from .check_mesh import check_mesh
-from .internal_angles import _internal_angles
 
 __all__ = ["boundary_geodesic_curvature"]
 
@@ -57,7 +57,7 @@ def boundary_geodesic_curvature(V, F=None):
     """
     V, F = check_mesh(*mesh_arg(V, F))
     n = len(V)
-    theta = np.bincount(F.ravel(), weights=_internal_angles(corners(V, F)).T.ravel(), minlength=n)
+    theta = np.bincount(F.ravel(), weights=corner_angles(corners(V, F)).T.ravel(), minlength=n)
     b = boundary_edge_count(F, n)
     kg = 2.0 * np.pi - 0.5 * np.pi * b - theta
     kg[b == 0] = 0.0
