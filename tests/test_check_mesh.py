@@ -18,6 +18,21 @@ def test_mesh_error_is_a_value_error():
         check_mesh(TRI_V, [[0, 1, 5]])
 
 
+def test_mesh_error_lives_in_curvlib_check_mesh():
+    # defined in the _validate toolkit (the checks raise it), shown and pickled as curvlib.check_mesh.MeshError,
+    # where users import it from (doctests print that name in tracebacks)
+    import pickle
+    import sys
+    import traceback
+
+    assert MeshError is sys.modules["curvlib.check_mesh"].MeshError and MeshError.__module__ == "curvlib.check_mesh"
+    with pytest.raises(MeshError) as info:
+        check_mesh(TRI_V, [[0, 1, 5]])
+    assert traceback.format_exception_only(info.value)[-1].startswith("curvlib.check_mesh.MeshError: F references vertex 5")
+    again = pickle.loads(pickle.dumps(info.value))
+    assert type(again) is MeshError and str(again) == str(info.value)
+
+
 def test_valid_input_is_coerced_to_contiguous_float64_and_int64():
     V_int = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]  # integer coordinates are fine
     F_i32 = np.array([[0, 1, 2]], dtype=np.int32)
