@@ -150,6 +150,8 @@ def from_k(k1, k2, sign=1.0):
 
 
 FUSED = "curvlib K + H (curvature(method='cotan'), one call)"
+K_ALONE, H_ALONE = "curvlib gaussian_curvature alone", "curvlib mean_curvature alone"
+PV_K, PV_H = "PyVista curvature('gaussian') alone", "PyVista curvature('mean') alone"
 
 
 def curvlib_method(method, **options):
@@ -504,9 +506,15 @@ def timing(peers, sizes, repeats):
 
         race = {FUSED: fused,
                 "curvlib K + H (gaussian_curvature + mean_curvature)":
-                lambda: (curvlib.gaussian_curvature(V, F), curvlib.mean_curvature(V, F))}
+                lambda: (curvlib.gaussian_curvature(V, F), curvlib.mean_curvature(V, F)),
+                K_ALONE: lambda: curvlib.gaussian_curvature(V, F),
+                H_ALONE: lambda: curvlib.mean_curvature(V, F)}
         if "PyVista/VTK curvature" in peers.available:
             race["PyVista curvature() gaussian + mean"] = lambda: peers.pyvista_kh(V, F)
+            # the composable functions against the one PyVista call each (the same mesh object, as a user has it)
+            poly = peers._polydata(V, F)
+            race[PV_K] = lambda: poly.curvature("gaussian")
+            race[PV_H] = lambda: poly.curvature("mean")
         best = {k: np.inf for k in race}
         vals = {}
         for _ in range(max(reps, 5)):
@@ -763,15 +771,16 @@ def report(data, path):
     w("")
     big = tim.get("1M", {}).get("times", {})
     fused, two = big.get(FUSED), big.get("curvlib K + H (gaussian_curvature + mean_curvature)")
-    slower = f" (here {two / fused:.1f} times longer)" if fused and two else ""
+    slower = f" (here {two / fused:.1f} times as long as the fused call)" if fused and two else ""
     w("Notes on the targets. Timings come from a 2-core machine shared with other jobs: every number is the "
       "minimum over repeats, and the K + H race is interleaved so that curvlib and PyVista see the same load; "
       "ratios within one run are meaningful, absolute values are not. curvlib's K + H (`curvature(method="
       "'cotan')`) is one fused numpy pass over the faces in cache-sized blocks, summed into the vertices block "
       "by block, with the edge topology (boundary, orientation) built at the same time in a second thread; the "
       "stage table shows its parts on one thread. VTK's filter is single-threaded compiled code, one pass per "
-      "quantity. The composable `gaussian_curvature` and `mean_curvature` each repeat the checks and the corner "
-      f"geometry{slower}: they are the building blocks, not the fast path. On clean regular grids (the saddles "
+      "quantity. The composable `gaussian_curvature` and `mean_curvature` call the same kernel for the rows "
+      f"they need (K without the normals and gradient, H without the angles); the two calls together{slower} "
+      "repeat the checks and the shared geometry that the one fused call computes once. On clean regular grids (the saddles "
       "and the catenoid) VTK's pointwise values, K over a third of the adjacent area and H as the average over a "
       "vertex's edges of 3 l theta / (A_f + A_g), beat curvlib's mixed-area cotan and dihedral values by a "
       "constant factor (all second order); curvlib's barycentric-area variants reproduce VTK's K exactly. The "
@@ -781,6 +790,16 @@ def report(data, path):
       "converging on jittered meshes. With noise (the fits over a ball with `interpolate=False` are not "
       "pinned to the noisy vertex): "
       f"{_noise_winners(acc, keys, ours)}.\n")
+    kept = carried_over(data)
+    if kept:
+        w("## Measured in earlier runs\n")
+        w("This file was written by a run at the commit above that skipped some parts (`--merge`, "
+          "`--only`, `--no-timing`); these were kept from the earlier runs that measured them:\n")
+        w("| commit | date | parts |")
+        w("| --- | --- | --- |")
+        for (sha, date), parts in kept.items():
+            w(f"| `{sha}` | {date} | {'; '.join(parts)} |")
+        w("")
     # the long per-surface tables come last, so that a page can include everything above them
     w("## Details per surface and variant (finest resolution; near-bnd = within 2 rings of the boundary)\n")
     for key in keys:
@@ -869,6 +888,10 @@ def targets(data):
             f"{fmt(ours)} / {fmt(pv)} -> {'met' if ours and pv and ours <= pv else 'NOT met'}"
         two = t.get("curvlib K + H (gaussian_curvature + mean_curvature)")
         v["1M: curvlib gaussian_curvature + mean_curvature (two separate calls) s"] = fmt(two)
+        for mine, theirs, what in ((K_ALONE, PV_K, "gaussian_curvature"), (H_ALONE, PV_H, "mean_curvature")):
+            a, b = t.get(mine), t.get(theirs)
+            v[f"1M: curvlib {what} s / PyVista curvature('{what.split('_')[0]}') s"] = \
+                f"{fmt(a)} / {fmt(b)} -> {'met' if a and b and a <= b else 'NOT met'}"
         m = big.get("igl_match", {})
         v["1M: matches libigl mixed-area K and HN to 1e-10"] = bool(m and m["K_rel"] <= 1e-10 and m["HN_vector_rel"] <= 1e-10)
         slow = {mth: t.get(f"curvlib curvature(method='{mth}')") for mth in curvlib.METHODS[2:]}
@@ -931,7 +954,8 @@ def main():
     head = _git("rev-parse", "--short", "HEAD")
     data = {
         "date": time.strftime("%Y-%m-%d %H:%M"),
-        "commits": {"accuracy": head, "timing": head, "rows": {c: head for c in contenders}},
+        "dates": {"timing": time.strftime("%Y-%m-%d %H:%M"), "rows": {c: time.strftime("%Y-%m-%d %H:%M") for c in contenders}},
+        "commits": {"run": head, "accuracy": head, "timing": head, "rows": {c: head for c in contenders}},
         "machine": f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
                    f"numpy {np.__version__}, scipy {__import__('scipy').__version__}",
         "resolutions": resolutions,
@@ -955,11 +979,15 @@ def main():
         data["verdicts"] = {k: v for k, v in old.get("verdicts", {}).items() if not k.startswith("1M")}
         prev = _commits(old)
         # one commit per part and per accuracy row, replaced (not appended to) by what this run measures
+        prev_dates = old.get("dates", {})
         if args.no_accuracy or only:
             data["commits"]["accuracy"] = prev["accuracy"]
             data["commits"]["rows"] = {c: prev["rows"].get(c, prev["accuracy"]) for c in old.get("contenders", [])}
+            data["dates"]["rows"] = {c: prev_dates.get("rows", {}).get(c, old.get("date", "?"))
+                                     for c in old.get("contenders", [])}
         if args.no_timing:
             data["commits"]["timing"] = prev["timing"]
+            data["dates"]["timing"] = prev_dates.get("timing", old.get("date", "?"))
         if only or args.no_accuracy:
             # the contenders of this run that the old results hold or that this run measures, in this run's order
             kept = set(old.get("contenders", [])) | set(only or [])
@@ -981,6 +1009,7 @@ def main():
                     mine.setdefault("order", {}).update(entry.get("order", {}))   # (none where ONLY_ON skips all)
             for c in only:
                 data["commits"]["rows"][c] = head
+                data["dates"]["rows"][c] = data["date"]
             rows = {data["commits"]["rows"].get(c) for c in data["contenders"]}
             if len(rows) == 1:   # every row has now been measured at one commit: that is the accuracy's
                 data["commits"]["accuracy"] = rows.pop()
@@ -988,10 +1017,12 @@ def main():
             data["accuracy"] = accuracy(contenders, resolutions)
             data["commits"]["accuracy"] = head
             data["commits"]["rows"] = {c: head for c in contenders}
+            data["dates"]["rows"] = {c: data["date"] for c in contenders}
     if not args.no_timing:
         log("timing")
         data["timing"] = timing(peers, sizes, args.repeats)
         data["commits"]["timing"] = head
+        data["dates"]["timing"] = data["date"]
     if data["timing"]:
         targets(data)
     if data["accuracy"]:
@@ -1014,19 +1045,27 @@ def _commits(data):
 
 
 def commit_stamp(data):
-    """The report's commit line: one commit for the accuracy, one for the timing, and the rows measured later."""
+    """The report's commit: the one this run measured at (parts kept from earlier runs: :func:`carried_over`)."""
     c = _commits(data)
-    rows = {name: c["rows"].get(name, c["accuracy"]) for name in data.get("contenders", [])}
-    shas = list(rows.values())
-    base = max(dict.fromkeys(shas), key=shas.count) if shas else c["accuracy"]   # the commit most rows were measured at
-    later = {}
-    for name, sha in rows.items():
-        if sha != base:
-            later.setdefault(sha, []).append(name)
-    stamp = f"`{base}`" if base == c["timing"] and not later else f"`{base}` (accuracy), `{c['timing']}` (timing)"
-    for sha, names in later.items():
-        stamp += f"; the accuracy rows of {', '.join(names)} at `{sha}`"
+    stamp = f"`{c.get('run', c['timing'])}`"
+    if carried_over(data):
+        stamp += "; some parts kept from earlier runs, see \"Measured in earlier runs\" at the end"
     return stamp
+
+
+def carried_over(data):
+    """``{(commit, date): [part, ...]}`` of the parts of a merged results.json not measured by the run that wrote it."""
+    c = _commits(data)
+    run = c.get("run", c["timing"])
+    dates = data.get("dates", {})
+    out = {}
+    if c["timing"] != run and data.get("timing"):
+        out.setdefault((c["timing"], dates.get("timing", "?")), []).append("the timing tables")
+    for name in data.get("contenders", []):
+        sha = c["rows"].get(name, c["accuracy"])
+        if sha != run:
+            out.setdefault((sha, dates.get("rows", {}).get(name, "?")), []).append(f"accuracy of {name}")
+    return out
 
 
 def _git(*args):
