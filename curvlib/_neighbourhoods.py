@@ -197,13 +197,36 @@ def check_rings_or_radius(rings, radius, default_rings=2):
     """``(rings, radius)`` validated: exactly one of them is not None (`rings` defaults to `default_rings`).
 
     Raises MeshError if both are given. `rings` is validated by the caller's
-    ring check when `radius` is None.
+    ring check when `radius` is None (:func:`rings_or_radius` does both).
     """
     if radius is None:
         return (default_rings if rings is None else rings), None
     if rings is not None:
         raise MeshError(f"give rings or radius, not both; got rings={rings!r} and radius={radius!r}")
     return None, check_radius(radius)
+
+
+def rings_or_radius(rings, radius, default_rings=2):
+    """``(rings, radius)`` both validated: a positive int and None, or None and a positive finite radius.
+
+    Examples
+    --------
+    >>> rings_or_radius(None, None), rings_or_radius(3, None), rings_or_radius(None, 0.5)
+    ((2, None), (3, None), (None, 0.5))
+    """
+    from ._tensor_frames import check_rings
+
+    rings, radius = check_rings_or_radius(rings, radius, default_rings)
+    return (check_rings(rings) if radius is None else None), radius
+
+
+def fit_pattern(V, F, rings, radius):
+    """``(R, step)``: the fits' neighbourhoods (the `rings`-ring, or the ball of `radius` about each
+    referenced vertex) and the one-ring pattern `step` that grows them (:func:`grow`)."""
+    step = one_ring(F, len(V))
+    if radius is None:
+        return grow(step, step, rings - 1), step
+    return ball_pattern(V, radius, np.diff(step.indptr) > 0), step
 
 
 def _pattern(rows, cols, n):

@@ -2,11 +2,11 @@
 
 import numpy as np
 
-from ._neighbourhoods import ball_pattern, check_rings_or_radius, grow, one_ring
+from ._neighbourhoods import fit_pattern, grow, rings_or_radius
 from ._polyfit import DEGREES, fit_all, layout
 from ._quadric_fit import angle_normals
 from .quadric_curvature import check_interpolate
-from ._tensor_frames import check_normals, check_rings, principal_from_tensor, result, tangent_frames
+from ._tensor_frames import check_normals, principal_from_tensor, result, tangent_frames
 from .check_mesh import check_mesh, _mesh_arg, MeshError
 
 __all__ = ["jet_curvature"]
@@ -21,63 +21,28 @@ def _check_degree(degree):
 
 
 def jet_curvature(V, F=None, *, rings=None, degree=3, normals=None, radius=None, interpolate=True):
-    """Principal curvatures and directions from a fitted osculating jet (degree 2, 3 or 4).
+    r"""Principal curvatures and directions from a fitted osculating jet (degree 2, 3 or 4).
 
-    At every vertex p with unit normal n and an orthonormal tangent frame
-    (t1, t2), the neighbours q of the `rings`-ring are written in local
-    coordinates ``(u, v, z) = ((q - p).t1, (q - p).t2, (q - p).n)`` and the
-    height function ``z = sum c_ij u^i v^j`` over all monomials with
-    ``1 <= i + j <= degree`` is fitted by least squares (Cazals & Pouget's
-    osculating jet, CGAL's ``Jet_fitting_3``). By default there is no
-    constant term: the jet passes through p, as in :func:`quadric_curvature`;
-    ``interpolate=False`` fits the constant too, as CGAL does (one unknown
-    more, p one of the data points), and the curvatures are then those of
-    the fitted graph at the point above p (f does not enter the formula,
-    only the first and second derivatives at u = v = 0). Before the normal equations are formed, u, v and z are
-    divided by the vertex's RMS neighbour distance, so the system is
-    scale-free and of order one; the coefficients are unscaled after the
-    solve. The fitted graph's exact shape operator at the origin,
-    ``I^-1 II`` from its first (``c10, c01``) and second (``2 c20, c11,
-    2 c02``) derivatives, is diagonalised exactly as
-    :func:`quadric_curvature` does (directions lifted to 3D, tangent to n).
-    ``degree=2`` is :func:`quadric_curvature` (the same fit, equal to
-    rounding). The default ``degree=3`` also fits the surface's cubic terms,
-    which otherwise alias into the quadratic coefficients, an O(h) bias,
-    wherever the neighbourhood is not symmetric about p (irregular or
-    jittered meshes, boundaries): on tangentially jittered meshes the
-    quadric fit's interior error converges at order 1.1-1.5 only, the
-    cubic jet's at order 2 (measured, ``tests/test_jet_curvature.py``).
-    ``degree=4`` also removes the quartic terms' O(h^2) bias (order 3 to
-    4), in about 1.5 times the time, needing larger neighbourhoods.
+    At a vertex p with unit normal n and tangent frame (t1, t2), each
+    neighbour q is written as ``(u, v, z) = ((q - p).t1, (q - p).t2, (q - p).n)``
+    and the degree-d jet of the height function is fitted by least squares
+    (Cazals & Pouget [1]_):
 
-    Pointwise, curvlib's convention (sphere positive with outward faces),
-    ``kmin <= kmax``; ``K = kmin kmax``, ``H = (kmin + kmax) / 2``.
-    Flipping the faces flips n and so negates and swaps kmin and kmax.
+    .. math::  z \approx J_d(u, v) = \sum_{1 \le i + j \le d} c_{ij} u^i v^j
 
-    The fit has ``k = 5, 9, 14`` unknowns for degree 2, 3, 4; a vertex
-    needs at least ``k + 1`` neighbours (quadric's rule: one spare).
-    Neighbourhoods with fewer are grown by 3 rings more (as
-    :func:`quadric_curvature`). A fit is singular when the normal matrix,
-    scaled to a unit diagonal, has ``lam_min <= 1e-10 lam_max``
-    (scale-free; decided as in :func:`quadric_curvature`); a cubic or
-    quartic jet is singular more often than a quadric, e.g. near the
-    boundary of a regular grid, where a 2-ring lies on ``degree + 1``
-    parallel lines. Vertices still short of points or with a singular fit
-    get a second attempt with 3 rings more than their first; where that
-    neighbourhood still supports no jet of the requested degree (too few
-    points, as in a component of fewer than ``k + 2`` vertices, or a
-    singular design: an icosahedron's 11 neighbours span a rank-7 cubic
-    design, a strip two vertices wide a singular quartic one), the next
-    lower degree is fitted to the same points, down to the quadric
-    (degree 2). NaN (in every output) is left where even the quadric
-    cannot be fitted (components of fewer than 7 vertices, e.g. a
-    tetrahedron or an octahedron, or all points on a line), at
-    unreferenced vertices and where the vertex normal is undefined (or
-    given as zero). The second attempt is the one difference from
-    :func:`quadric_curvature` at ``degree=2``: where the quadric fit is
-    singular, the grown one may not be (a value instead of NaN). Boundary vertices are fitted to the
-    one-sided neighbourhood they have (less accurate, not NaN). Two
-    threads share the fits on large meshes.
+    (their :math:`J_{B,d}` with :math:`B_{ij} = i!\,j!\,c_{ij}`; without the
+    constant term the jet passes through p). The shape operator of the
+    fitted graph at the origin is :math:`I^{-1} II` with
+
+    .. math::  I = \begin{pmatrix} 1 + c_{10}^2 & c_{10} c_{01} \\ c_{10} c_{01} & 1 + c_{01}^2 \end{pmatrix},
+               \quad II = \frac{-1}{\sqrt{1 + c_{10}^2 + c_{01}^2}}
+               \begin{pmatrix} 2 c_{20} & c_{11} \\ c_{11} & 2 c_{02} \end{pmatrix},
+
+    whose eigenvalues are kmin <= kmax (curvlib's sign: a sphere with
+    outward faces is positive; ``K = kmin kmax``, ``H = (kmin + kmax) / 2``).
+    ``degree=2`` is :func:`quadric_curvature`'s fit; degree 3 (the default)
+    and 4 also fit the cubic (and quartic) terms, which would otherwise bias
+    the quadratic ones wherever the neighbourhood is not symmetric about p.
 
     Parameters
     ----------
@@ -125,10 +90,45 @@ def jet_curvature(V, F=None, *, rings=None, degree=3, normals=None, radius=None,
 
     Notes
     -----
-    On noisy meshes ``interpolate=False`` over a ball (``radius=``) is the
-    more accurate choice (the vertex's own noise no longer pins the fit;
-    ``tests/test_jet_curvature.py`` measures it on a noisy sphere); on
-    clean meshes both converge at the same order.
+    The fit runs in :mod:`curvlib._polyfit`: u, v and z are divided by the
+    vertex's RMS neighbour distance before the normal equations are formed
+    (scale-free systems of order one; the coefficients are unscaled
+    afterwards), and the systems are Jacobi-scaled and solved by LDL^T in
+    blocks of vertices (two threads on large meshes). The directions are
+    lifted to 3D in an orthonormal basis of the fitted tangent plane, the
+    vertex frame rotated minimally onto the fitted normal, so they are
+    exactly tangent to it; the linear terms let the fit correct an
+    inaccurate vertex normal. With ``interpolate=False`` the jet has a
+    constant term f too (as CGAL's ``Jet_fitting_3``): the curvatures are
+    those of the fitted graph at ``p + f n`` (f does not enter the formula).
+
+    Accuracy: on tangentially jittered meshes the quadric fit's interior
+    error converges at order 1.1-1.5 only, the cubic jet's at order 2, the
+    quartic's at order 3 to 4 in about 1.5 times the time (measured in
+    ``tests/test_jet_curvature.py``). On noisy meshes ``interpolate=False``
+    over a ball (``radius=``) is the more accurate choice (the vertex's own
+    noise no longer pins the fit); on clean meshes both converge at the
+    same order.
+
+    Neighbourhoods and NaN: the fit has ``k = 5, 9, 14`` unknowns for
+    degree 2, 3, 4 and a vertex needs ``k + 1`` neighbours (one spare).
+    Neighbourhoods with fewer are grown by 3 rings. A fit is singular when
+    the normal matrix, scaled to a unit diagonal, has
+    ``lam_min <= 1e-10 lam_max`` (decided as in :func:`quadric_curvature`);
+    a cubic or quartic jet is singular more often than a quadric (near the
+    boundary of a regular grid a 2-ring lies on ``degree + 1`` parallel
+    lines). Vertices short of points or with a singular fit get a second
+    attempt with 3 rings more than their first; where that still supports
+    no jet of the requested degree (a component of fewer than ``k + 2``
+    vertices, an icosahedron's rank-7 cubic design, a strip two vertices
+    wide at degree 4), the next lower degree is fitted to the same points,
+    down to the quadric. The second attempt is the one difference from
+    :func:`quadric_curvature` at ``degree=2`` (a value where the quadric
+    fit is singular). NaN is left where even the quadric cannot be fitted
+    (components of fewer than 7 vertices, all points on a line), at
+    unreferenced vertices and where the vertex normal is undefined (or
+    given as zero). Boundary vertices are fitted to their one-sided
+    neighbourhood (less accurate, not NaN).
 
     See Also
     --------
@@ -156,9 +156,7 @@ def jet_curvature(V, F=None, *, rings=None, degree=3, normals=None, radius=None,
     >>> bool(np.allclose(c.H, 0.5, rtol=0.01))
     True
     """
-    rings, radius = check_rings_or_radius(rings, radius)
-    if radius is None:
-        rings = check_rings(rings)
+    rings, radius = rings_or_radius(rings, radius)
     degree = _check_degree(degree)
     interpolate = check_interpolate(interpolate)
     V, F = check_mesh(*_mesh_arg(V, F))
@@ -169,11 +167,7 @@ def jet_curvature(V, F=None, *, rings=None, degree=3, normals=None, radius=None,
         N = angle_normals(V, F)[0]
     T1, T2 = tangent_frames(N)
     need = layout(degree)["n"] + 1      # neighbours needed: the unknowns and one spare
-    step = one_ring(F, n)
-    if radius is None:
-        R = grow(step, step, rings - 1)
-    else:   # the ball about each referenced vertex
-        R = ball_pattern(V, radius, np.diff(step.indptr) > 0)
+    R, step = fit_pattern(V, F, rings, radius)
     counts = np.diff(R.indptr)
     few = np.flatnonzero(counts - 1 < need)     # counts include the vertex itself
     grown = np.zeros(n, dtype=bool)

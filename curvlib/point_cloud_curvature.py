@@ -111,38 +111,16 @@ def _orient(P, N, R):
 def point_cloud_curvature(P, k=None, radius=None, method="jet", *, degree=3, normals=None):
     """Normals and principal curvatures of an unorganised point cloud.
 
-    Each point p is given a neighbourhood: its `k` nearest points, or the
-    points within Euclidean distance `radius` (``scipy.spatial.cKDTree``).
-    Unless `normals` are passed, the normal at p is the direction of least
-    variance of the neighbourhood (principal component analysis), oriented
-    consistently by propagation along a minimum spanning tree of the
-    neighbourhood graph under the weights ``1 - |n_p . n_q|`` (Hoppe et al.
-    1992), rooted in every connected part at its point of largest x, whose
-    normal is made to point towards +x. On a closed surface that is the
-    outward normal (curvlib's convention: a sphere has ``H = 1/R > 0``);
-    on an open patch the global sign is that choice and may need flipping
-    (or pass `normals`). The curvature is then the fit of
-    :func:`jet_curvature` (``method="jet"``, a jet of degree `degree`) or
-    of :func:`quadric_curvature` (``method="quadric"``) to the
-    neighbourhood in the normal's tangent frame: the same fitting kernels,
-    the mesh only replaced by the point neighbourhoods. The fit's linear
-    terms correct a slightly wrong normal, as on meshes.
-
-    A neighbourhood with fewer points than the fit needs (``u + 1``
-    besides p, u = 5, 9, 14 unknowns for degree 2, 3, 4; a small `k` or a
-    `radius` that holds few points) is replaced by the ``2 (u + 1)``
-    nearest points (the default `k`), as a mesh's ring neighbourhood is
-    grown; where the jet's fit is singular, the next lower degree is fitted
-    to the same points, down to the quadric. NaN (in every curvature
-    output) is left where even the quadric cannot be fitted.
-
-    The fit is as good as the neighbourhood is balanced about p. Random or
-    jittered samples are (second order for the jet, measured in
-    ``tests/test_point_cloud_curvature.py``); a lopsided neighbourhood, all
-    on one side of p, is not: on a regular grid with 40 % of its points
-    removed at random, the 20 nearest points of a few points give errors of
-    the order of the curvature itself (measured: 1.9 where kmax = 2.5 on
-    a torus; 0.2 with k = 30).
+    Each point p gets a neighbourhood: its `k` nearest points, or the points
+    within Euclidean distance `radius`. Unless `normals` are given, the
+    normal at p is the direction of least variance of the neighbourhood
+    (principal component analysis), oriented consistently by propagation
+    along a minimum spanning tree of the neighbourhood graph (Hoppe et al.
+    [1]_). The curvatures are then those of :func:`jet_curvature`
+    (``method="jet"``, a jet of degree `degree`, Cazals & Pouget [2]_) or
+    :func:`quadric_curvature` (``method="quadric"``) fitted to the
+    neighbourhood in the normal's tangent frame: the same fits, the mesh's
+    rings replaced by the point neighbourhoods.
 
     Parameters
     ----------
@@ -174,6 +152,31 @@ def point_cloud_curvature(P, k=None, radius=None, method="jet", *, degree=3, nor
         positive integer below n, a `radius` that is not a positive finite
         number, both `k` and `radius`, an unknown `method` or `degree`, or
         malformed `normals`.
+
+    Notes
+    -----
+    Orientation: the tree's weights are ``1 - |n_p . n_q|``; it is rooted in
+    every connected part at its point of largest x, whose normal is made to
+    point towards +x. On a closed surface that is the outward normal
+    (curvlib's convention: a sphere has ``H = 1/R > 0``); on an open patch
+    the global sign is that choice and may need flipping (or pass
+    `normals`). The fit's linear terms correct a slightly wrong normal, as
+    on meshes.
+
+    A neighbourhood with fewer points than the fit needs (``u + 1`` besides
+    p, u = 5, 9, 14 unknowns for degree 2, 3, 4) is replaced by the
+    ``2 (u + 1)`` nearest points (the default `k`), as a mesh's ring
+    neighbourhood is grown; where the jet's fit is singular, the next lower
+    degree is fitted to the same points, down to the quadric. NaN (in every
+    curvature output) is left where even the quadric cannot be fitted.
+
+    The fit is as good as the neighbourhood is balanced about p. Random or
+    jittered samples are (second order for the jet, measured in
+    ``tests/test_point_cloud_curvature.py``); a lopsided neighbourhood, all
+    on one side of p, is not: on a regular grid with 40 % of its points
+    removed at random, the 20 nearest points of a few points give errors of
+    the order of the curvature itself (measured: 1.9 where kmax = 2.5 on
+    a torus; 0.2 with k = 30).
 
     See Also
     --------

@@ -2,10 +2,10 @@
 
 import numpy as np
 
-from ._neighbourhoods import ball_pattern, check_rings_or_radius, grow, one_ring
+from ._neighbourhoods import fit_pattern, grow, rings_or_radius
 from ._polyfit import fit_all
 from ._quadric_fit import angle_normals
-from ._tensor_frames import check_normals, check_rings, principal_from_tensor, result, tangent_frames
+from ._tensor_frames import check_normals, principal_from_tensor, result, tangent_frames
 from .check_mesh import check_mesh, _mesh_arg, MeshError
 
 __all__ = ["quadric_curvature"]
@@ -23,43 +23,27 @@ def check_interpolate(interpolate):
 
 
 def quadric_curvature(V, F=None, *, rings=None, normals=None, radius=None, interpolate=True):
-    """Principal curvatures and directions from a quadric height-function fit.
+    r"""Principal curvatures and directions from a quadric height-function fit.
 
-    At every vertex p with unit normal n and an orthonormal tangent frame
-    (t1, t2), the neighbours q of the `rings`-ring (default 2: the 1-ring
-    has only ~6 points for 5 unknowns) are written in local coordinates
-    ``(x, y, z) = ((q - p).t1, (q - p).t2, (q - p).n)`` and
-    ``z = a x^2 + b x y + c y^2 + d x + e y`` is fitted by least squares
-    (normal equations, formed and solved at once for blocks of vertices
-    with neighbourhoods of similar size). The fitted graph's exact shape
-    operator at the origin, ``I^-1 II`` with ``I = [[1 + d^2, d e], [d e, 1 + e^2]]`` and
-    (curvlib's sign, +dn) ``II = -[[2a, b], [b, 2c]] / sqrt(1 + d^2 + e^2)``,
-    is diagonalised in an orthonormal basis of the graph's tangent plane
-    (not libigl's approximate symmetrisation); that basis is the vertex
-    frame rotated minimally onto the fitted normal, so the returned
-    directions are exactly tangent to n. The linear terms let the fit
-    correct an inaccurate vertex normal. With ``interpolate=False`` the
-    fit has a constant term f as well (``z = ... + f``, 6 unknowns, p one
-    of the data points): the quadric approximates the points instead of
-    passing through p, and the curvatures are those of the fitted graph at
-    ``p + f n``, the point above p (from the same first and second
-    derivatives d, e, 2a, b, 2c: f does not enter the formula).
+    At a vertex p with unit normal n and tangent frame (t1, t2), each
+    neighbour q of the `rings`-ring (default 2: the 1-ring has only about 6
+    points for 5 unknowns) is written as
+    ``(x, y, z) = ((q - p).t1, (q - p).t2, (q - p).n)`` and the quadric
 
-    Pointwise, curvlib's convention (sphere positive), ``kmin <= kmax``;
-    ``K = kmin kmax``, ``H = (kmin + kmax) / 2``. Flipping the faces flips
-    n and so negates and swaps kmin and kmax.
+    .. math::  z \approx a x^2 + b x y + c y^2 + d x + e y
 
-    Neighbourhoods with fewer than 6 points (besides p) are grown by 3
-    rings more; vertices that still have fewer (tiny components,
-    unreferenced vertices) or whose fit is singular (e.g. all neighbours on
-    a line) get NaN. Singular means: the normal matrix, scaled to a unit
-    diagonal, has ``lam_min <= 1e-10 lam_max`` (scale-free). The test is
-    decided from its LDL^T factorisation (pivots bound lam_min from above,
-    ``1 / trace(M^-1)`` from below, ``1 <= lam_max <= 5``); only the rare
-    vertices these bounds leave undecided (lam_min within about a factor
-    of 50 of the threshold) get an eigenvalue computation. Boundary vertices are fitted to the one-sided
-    neighbourhood they have (less accurate, not NaN). Degenerate faces do
-    no harm (only the vertex positions enter the fit).
+    is fitted by least squares (Panozzo et al. [1]_, libigl's
+    ``principal_curvature``). The curvatures are the eigenvalues
+    kmin <= kmax of the fitted graph's exact shape operator at the origin,
+    :math:`I^{-1} II` with
+
+    .. math::  I = \begin{pmatrix} 1 + d^2 & d e \\ d e & 1 + e^2 \end{pmatrix},
+               \quad II = \frac{-1}{\sqrt{1 + d^2 + e^2}}
+               \begin{pmatrix} 2 a & b \\ b & 2 c \end{pmatrix}
+
+    (curvlib's sign, a sphere with outward faces positive; not libigl's
+    approximate symmetrisation); ``K = kmin kmax``, ``H = (kmin + kmax) / 2``.
+    Flipping the faces flips n and so negates and swaps kmin and kmax.
 
     Parameters
     ----------
@@ -104,6 +88,30 @@ def quadric_curvature(V, F=None, *, rings=None, normals=None, radius=None, inter
 
     Notes
     -----
+    The fit runs in :mod:`curvlib._polyfit` (the degree-2 case of
+    :func:`jet_curvature`'s core, with the local coordinates divided by the
+    mesh's mean edge length): normal equations formed and solved at once
+    for blocks of vertices with neighbourhoods of similar size. The
+    directions are lifted to 3D in an orthonormal basis of the graph's
+    tangent plane, the vertex frame rotated minimally onto the fitted
+    normal, so they are exactly tangent to it; the linear terms let the fit
+    correct an inaccurate vertex normal. With ``interpolate=False`` the
+    quadric has a constant term f as well (6 unknowns, p one of the data
+    points): it approximates the points instead of passing through p, and
+    the curvatures are those of the fitted graph at ``p + f n`` (f does not
+    enter the formula).
+
+    Neighbourhoods with fewer than 6 points besides p are grown by 3 rings;
+    vertices that still have fewer (tiny components, unreferenced vertices)
+    or whose fit is singular (all neighbours on a line, say) get NaN.
+    Singular means that the normal matrix, scaled to a unit diagonal, has
+    ``lam_min <= 1e-10 lam_max`` (scale-free), decided from its LDL^T
+    factorisation (pivots bound lam_min from above, ``1 / trace(M^-1)`` from
+    below, ``1 <= lam_max <= 5``); only the rare vertices these bounds leave
+    undecided get an eigenvalue computation. Boundary vertices are fitted
+    to their one-sided neighbourhood (less accurate, not NaN). Degenerate
+    faces do no harm (only the vertex positions enter the fit).
+
     On noisy meshes the vertex's own displacement biases a fit through
     it; ``interpolate=False`` over a ball (``radius=``) is the more
     accurate choice there (``tests/test_quadric_curvature.py`` measures it
@@ -128,9 +136,7 @@ def quadric_curvature(V, F=None, *, rings=None, normals=None, radius=None, inter
     >>> bool(np.allclose(c.H, 0.5, rtol=0.01))
     True
     """
-    rings, radius = check_rings_or_radius(rings, radius)
-    if radius is None:
-        rings = check_rings(rings)
+    rings, radius = rings_or_radius(rings, radius)
     interpolate = check_interpolate(interpolate)
     V, F = check_mesh(*_mesh_arg(V, F))
     n = len(V)
@@ -139,11 +145,7 @@ def quadric_curvature(V, F=None, *, rings=None, normals=None, radius=None, inter
     if normals is not None:
         N = check_normals(normals, n)
     T1, T2 = tangent_frames(N)
-    step = one_ring(F, n)
-    if radius is None:
-        R = grow(step, step, rings - 1)
-    else:   # the ball about each referenced vertex
-        R = ball_pattern(V, radius, np.diff(step.indptr) > 0)
+    R, step = fit_pattern(V, F, rings, radius)
     indices = R.indices.astype(np.intp)
     starts = R.indptr[:-1].astype(np.intp)
     counts = np.diff(R.indptr).astype(np.intp)   # neighbourhood sizes, the vertex itself included
