@@ -81,6 +81,7 @@ def test_truth_matches_the_symbolic_surface_at_random_vertices(rng):
         np.testing.assert_allclose(m.N[i], np.array(S.n.subs(at).evalf(), dtype=float).ravel(), atol=1e-12)
 
 
+@pytest.mark.slow  # sympy sampling of a new surface (the ellipsoid's truth), ~15 s
 def test_jittered_ellipsoid_truth_and_pole_limits():
     """Jittered vertices stay on the ellipsoid; K matches the implicit formula at the moved points (poles too)."""
     a, b, c = 1.0, 2.0, 3.0
@@ -122,6 +123,7 @@ def test_seed_reproducibility():
     assert not np.array_equal(a.V, c.V)
 
 
+@pytest.mark.slow  # convergence study, and sympy sampling of torus(2, 0.7) (~20 s; its other tests are slow too)
 def test_pointwise_angle_defect_converges_to_the_truth():
     S = catalogue.torus(2, 0.7)
     errs = []
