@@ -68,8 +68,9 @@ def face_block_rows(VT, FT, s, first, area, Y, Cvor=None, hashes=None):
     b = s.stop - s.start
     if "ring" in first:
         q = first["ring"]
-        for r, h in enumerate(hashes):
-            g = [h[FT[i, s]] for i in range(3)]
+        h1 = [FT[i, s] for i in range(3)]
+        h2 = [hashes[x] for x in h1]
+        for r, g in enumerate((h1, h2)):
             for i in range(3):   # corner i: the half-edge out to corner i+1 minus the one in from i+2
                 np.subtract(g[(i + 1) % 3], g[(i + 2) % 3], out=Y[q + r, i, :b])
         if len(first) == 1:
@@ -205,29 +206,40 @@ def cotan_kh(V, F, area="mixed", h="cotan", k=True, integrated=False):
 
 
 def ring_hashes(n):
-    """The two per-vertex hashes of the one-ring test: ``index + 1`` and fixed pseudo-random integers < 2^40."""
-    rng = np.random.default_rng(20041213)
-    return np.arange(1.0, n + 1.0), rng.integers(1, 1 << 40, size=n).astype(np.float64)
+    """The second hash of the one-ring test at every vertex: splitmix64 of the index, its top 40 bits.
+
+    A non-linear mix (Steele, Lea & Flood 2014), so that the sums of structured
+    index patterns (e.g. ``1 + 23 = 12 + 12`` around a vertex of a Möbius strip)
+    do not cancel as they do for the index itself.
+    """
+    z = np.arange(n, dtype=np.uint64) + np.uint64(0x9E3779B97F4A7C15)
+    z ^= z >> np.uint64(30)
+    z *= np.uint64(0xBF58476D1CE4E5B9)
+    z ^= z >> np.uint64(27)
+    z *= np.uint64(0x94D049BB133111EB)
+    z ^= z >> np.uint64(31)
+    return (z >> np.uint64(24)).view(np.int64)
 
 
-def boundary(F, FT, n, ring=None, counts=None):
+def boundary(F, FT, corners_at, ring=None, counts=None):
     """(n,) mask of the vertices on an edge of one face (count 1), from ``_edge_counts`` or the one-ring test.
 
-    The one-ring test (`ring`: the vertex sums of the "ring" rows): at every
-    corner of v the hash of the next vertex minus that of the previous one is
-    summed. Where, for every neighbour w, as many half-edges run v -> w as
-    w -> v (so every edge at v has an even count: v is on no boundary), both
-    sums are exactly 0 (integers below 2^53 in float64). A non-zero sum
-    marks a candidate, whose edges are then counted exactly on its faces
-    alone. The first hash (the index) finds every vertex with one unmatched
-    pair of half-edges, e.g. every vertex of an ordinary boundary, with
-    certainty; a vertex with more (several boundary fans, misoriented edges)
-    could only be missed if the second, pseudo-random 40-bit hash cancelled
-    too (odds below 2^-40 per such vertex). More than 2^12 corners at one
-    vertex (where the sums could round) fall back to the exact edge table.
+    `corners_at`: the number of corners at each vertex. The one-ring test
+    (`ring`: the vertex sums of the "ring" rows): at every corner of v the
+    hash of the next vertex minus that of the previous one is summed. Where,
+    for every neighbour w, as many half-edges run v -> w as w -> v (so every
+    edge at v has an even count: v is on no boundary), both sums are exactly
+    0 (integers below 2^53 in float64). A non-zero sum marks a candidate,
+    whose edges are then counted exactly on its faces alone. The first hash
+    (the index) finds every vertex with one unmatched pair of half-edges
+    (every vertex of an ordinary boundary) with certainty; a vertex with more
+    (several boundary fans, misoriented edges) could only be missed if its
+    second, pseudo-random 40-bit hash (:func:`ring_hashes`) cancelled too. More than 2^12 corners
+    at one vertex (where the sums could round) fall back to the exact edge table.
     """
+    n = len(corners_at)
     if counts is None:
-        if np.bincount(FT.ravel(), minlength=n).max() > 1 << 12:
+        if corners_at.max() > 1 << 12:
             counts = _edge_counts(F)
         else:
             cand = (ring[0] != 0) | (ring[1] != 0)
@@ -255,10 +267,11 @@ def check_oriented(F, counts, what="mean curvature"):
         )
 
 
-def referenced_with_area(F, A, kind, what="curvature"):
+def referenced_with_area(F, A, kind, what="curvature", referenced=None):
     """The referenced vertices (an (n,) mask) of a mesh whose dual cells `A` are all positive there,
     or the MeshError that names the vertices without (`what` names the pointwise quantity)."""
-    referenced = np.bincount(np.asarray(F).ravel(), minlength=len(A)) > 0
+    if referenced is None:
+        referenced = np.bincount(np.asarray(F).ravel(), minlength=len(A)) > 0
     zero = referenced & ~(A > 0)
     if zero.any():
         raise MeshError(
@@ -278,6 +291,8 @@ def finish(F, FT, area, first, S, counts, k=True, h="cotan", integrated=False, H
     n = S.shape[1]
     if h is not None:
         check_oriented(F, counts)
+    corners_at = np.bincount(FT.ravel(), minlength=n)
+    referenced = corners_at > 0
     K = H = None
     if h == "cotan":
         # mean curvature: -(L V) = G / 2 projected on the unit Max normal, halved
@@ -292,12 +307,11 @@ def finish(F, FT, area, first, S, counts, k=True, h="cotan", integrated=False, H
         # Gaussian curvature: angle defect, 0 at boundary and unreferenced vertices
         defect = 2.0 * np.pi - S[first["theta"]]
         ring = S[first["ring"]:first["ring"] + 2] if "ring" in first else None
-        unreferenced = np.bincount(FT.ravel(), minlength=n) == 0
-        defect[boundary(F, FT, n, ring, counts) | unreferenced] = 0.0
+        defect[boundary(F, FT, corners_at, ring, counts) | ~referenced] = 0.0
     if integrated:
         return (defect if k else None), Hint
     A = S[first["area"]]
-    referenced = referenced_with_area(FT, A, area, "curvature" if k else "mean curvature")
+    referenced_with_area(FT, A, area, "curvature" if k else "mean curvature", referenced)
     if k:
         K = np.full(n, np.nan)   # NaN at unreferenced vertices
         K[referenced] = defect[referenced] / A[referenced]
