@@ -31,7 +31,7 @@ def _blocks(m):  # for the kernels that still import it (until they use _cm.bloc
     return blocks(m, BLOCK)
 
 
-def face_forms_block(VT, NT, FT, s, typeset=False):
+def face_forms_block(VT, NT, FT, s):
     """Face frames and second fundamental forms of the faces in block s.
 
     Returns a dict: the edges ``e`` and squared lengths ``l2``, twice the
@@ -58,15 +58,7 @@ def face_forms_block(VT, NT, FT, s, typeset=False):
     v = [None, dot(e[1], B), dot(e[2], B)]
     dn = [tuple(nc[b][k] - nc[a][k] for k in range(3)) for a, b in ((1, 2), (2, 0), (0, 1))]
     rt = [dot(x, T) for x in dn]
-    if typeset:
-        # the chapter's equations as typeset (errata 5): second components "(n_a . n_b) . v",
-        # computed as the scalar n_a . n_b (about 1; the ". v" cannot apply to a scalar).
-        # Any reading that loses the difference n_a - n_b behaves the same: least squares
-        # then sees no turning of the normal along B, and a sphere of radius 2 gives
-        # about (0.175, 0.325) instead of (0.5, 0.5) after the vertex averaging.
-        rb = [dot(nc[a], nc[b]) for a, b in ((2, 1), (0, 2), (1, 0))]
-    else:
-        rb = [dot(x, B) for x in dn]
+    rb = [dot(x, B) for x in dn]
     # normal equations of  [u v 0; 0 u v] (e f g) = (rt, rb)  over the three edges:
     # A = [[uu, uv, 0], [uv, uu + vv, uv], [0, uv, vv]], solved by the adjugate
     uu = dot((l2[0], u[1], u[2]), (1.0, u[1], u[2]))
@@ -96,6 +88,51 @@ def face_forms_block(VT, NT, FT, s, typeset=False):
     return dict(e=e, l2=l2, cn=cn, scn=scn, nf=nf, T=T, B=B, ef=ef, ff=ff, gf=gf, ok=ok, nc=nc)
 
 
+def face_forms(V, F, N):
+    """(e, f, g), T, B, nf (each (m,) or (m, 3)) and the mask of well-posed faces, for the whole mesh.
+
+    :func:`face_forms_block` over all blocks, for (n, 3) vertices `V`,
+    (m, 3) faces `F` and (n, 3) vertex normals `N`.
+    """
+    VT, NT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(N.T), np.ascontiguousarray(F.T)
+    m = len(F)
+    ef, ff, gf = np.empty(m), np.empty(m), np.empty(m)
+    ok = np.empty(m, dtype=bool)
+    T, B, nf = np.empty((m, 3)), np.empty((m, 3)), np.empty((m, 3))
+    for s in blocks(m, BLOCK):
+        r = face_forms_block(VT, NT, FT, s)
+        ef[s], ff[s], gf[s], ok[s] = r["ef"], r["ff"], r["gf"], r["ok"]
+        for k in range(3):
+            T[s, k], B[s, k], nf[s, k] = r["T"][k], r["B"][k], r["nf"][k]
+    return ef, ff, gf, T, B, nf, ok
+
+
+def misprinted_face_forms(V, F, N):
+    """:func:`face_forms` with the chapter's equations as typeset (errata 5), for the book's exercises.
+
+    The second components of the right-hand sides read ``(n_a . n_b) . v``;
+    the ``. v`` cannot apply to a scalar, so they are taken as the scalar
+    ``n_a . n_b`` (about 1). Any reading that loses the difference
+    ``n_a - n_b`` behaves the same: least squares sees no turning of the
+    normal along B (a sphere of radius 2 gives about (0.175, 0.325) after
+    the vertex averaging instead of (0.5, 0.5)). The frame and the mask are
+    those of the correct fit; the 6 x 3 systems are solved whole-array by
+    their normal equations.
+    """
+    ef, ff, gf, T, B, nf, ok = face_forms(V, F, N)
+    P, Q = V[F], N[F]
+    nxt, prv = [2, 0, 1], [1, 2, 0]                          # e_i = p_{i+2} - p_{i+1}
+    e, dn = P[:, nxt] - P[:, prv], Q[:, nxt] - Q[:, prv]
+    u, v = np.einsum("fik,fk->fi", e, T), np.einsum("fik,fk->fi", e, B)
+    M = np.zeros((len(F), 6, 3))
+    M[:, :3, 0], M[:, :3, 1], M[:, 3:, 1], M[:, 3:, 2] = u, v, u, v
+    y = np.concatenate([np.einsum("fik,fk->fi", dn, T), np.einsum("fik,fik->fi", Q[:, nxt], Q[:, prv])], axis=1)
+    A = np.einsum("fri,frj->fij", M[ok], M[ok])
+    efg = np.full((len(F), 3), np.nan)
+    efg[ok] = np.linalg.solve(A, np.einsum("fri,fr->fi", M[ok], y[ok])[..., None])[..., 0]
+    return efg[:, 0], efg[:, 1], efg[:, 2], T, B, nf, ok
+
+
 def _corner_areas_block(r, kind):
     """(3,) list of (b,) corner areas of ``vertex_areas._corner_areas`` (mixed or barycentric)
     from the block dict `r` of :func:`face_forms_block`; arbitrary on its degenerate faces
@@ -116,7 +153,7 @@ def _corner_areas_block(r, kind):
     return [np.where(any_obtuse, np.where(obtuse[i], half, quarter), C[i]) for i in range(3)]
 
 
-def rusinkiewicz_tensors(VT, FT, NT, T1T, T2T, area, Cvor=None, typeset=False):
+def rusinkiewicz_tensors(VT, FT, NT, T1T, T2T, area, Cvor=None):
     """Vertex tensors ``(ka, kb, kc)`` (not yet divided by the area) and vertex areas A.
 
     `NT`, `T1T`, `T2T`: (3, n) vertex normals and tangent frames; `area` one
@@ -130,7 +167,7 @@ def rusinkiewicz_tensors(VT, FT, NT, T1T, T2T, area, Cvor=None, typeset=False):
     C = np.empty((m, 3))
     K = np.empty((3, 3, m))  # (ka, kb, kc) x corner
     for s in blocks(m, BLOCK):
-        r = face_forms_block(VT, NT, FT, s, typeset)
+        r = face_forms_block(VT, NT, FT, s)
         ok, nf, T, B = r["ok"], r["nf"], r["T"], r["B"]
         if area == "voronoi":
             Cb = [np.where(ok, Cvor[s, j], 0.0) for j in range(3)]

@@ -4,12 +4,11 @@ from typing import NamedTuple
 
 import numpy as np
 
-from . import _rusink_core
-from ._cm import blocks
-from ._rusink_core import face_forms_block
+from ._normals import vertex_normals_cm
+from ._rusink_core import face_forms, misprinted_face_forms
+from ._rusink_core import face_forms as _solve_face_forms  # noqa: F401 (old name, imported by the bad-input corpus)
 from ._tensor_frames import check_normals
 from .check_mesh import check_mesh, _mesh_arg
-from ._normals import vertex_normals_cm
 
 __all__ = ["face_second_fundamental_forms", "FaceSecondFundamentalForms"]
 
@@ -25,41 +24,23 @@ class FaceSecondFundamentalForms(NamedTuple):
     """(m, 3) unit ``nf x T``, nf the face's unit normal."""
 
 
-def _solve_face_forms(V, F, N, typeset=False):
-    """(e, f, g), T, B, nf and the mask of non-degenerate faces, all faces at once.
-
-    Computed in blocks of faces by :func:`curvlib._rusink_core.face_forms_block`
-    (coordinate-major 1D gathers, column arithmetic; the typeset variant of
-    errata 5 is explained there).
-    """
-    VT, NT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(N.T), np.ascontiguousarray(F.T)
-    m = len(F)
-    ef, ff, gf = np.empty(m), np.empty(m), np.empty(m)
-    ok = np.empty(m, dtype=bool)
-    T, B, nf = np.empty((m, 3)), np.empty((m, 3)), np.empty((m, 3))
-    for s in blocks(m, _rusink_core.BLOCK):
-        r = face_forms_block(VT, NT, FT, s, typeset)
-        ef[s], ff[s], gf[s], ok[s] = r["ef"], r["ff"], r["gf"], r["ok"]
-        for k in range(3):
-            T[s, k], B[s, k], nf[s, k] = r["T"][k], r["B"][k], r["nf"][k]
-    return ef, ff, gf, T, B, nf, ok
-
-
 def face_second_fundamental_forms(V, F=None, *, normals=None, _typeset=False):
-    """Second fundamental form of every triangle, from its vertex normals (Rusinkiewicz 2004).
+    r"""Second fundamental form of every triangle, from its vertex normals (Rusinkiewicz 2004), §5.7.1.
 
-    In the orthonormal face frame ``T = e0/|e0|``, ``B = nf x T`` (nf the
-    face's unit normal, errata 7: orthonormal, not just orthogonal), with
-    edges ``e0 = v2 - v1, e1 = v0 - v2, e2 = v1 - v0`` (errata 6), the
-    symmetric ``II = [[e, f], [f, g]]`` is the least-squares solution
-    (errata 8: 6 equations, 3 unknowns) of
+    In the orthonormal face frame ``u = e0 / |e0|``, ``v = n_f x u`` (n_f the
+    face's unit normal), with the edges ``e0 = x2 - x1``, ``e1 = x0 - x2``,
+    ``e2 = x1 - x0`` (e_i opposite vertex i), II is the symmetric
+    ``[[e, f], [f, g]]`` that solves in the least-squares sense the six
+    equations
 
-    ``II (e_j.T, e_j.B)^T = (dn_j.T, dn_j.B)^T``, with ``dn_0 = n2 - n1``,
-    ``dn_1 = n0 - n2``, ``dn_2 = n1 - n0`` (errata 5: the chapter typesets the
-    second components as ``(n2 . n1) . v``).
+    .. math::
 
-    Sign: curvlib's ``II(a, b) = a . dn(b)`` with the faces' right-hand
-    normals (a sphere of radius R with outward faces has ``II = I / R``).
+        \mathrm{II} \begin{pmatrix} e_i \cdot u \\ e_i \cdot v \end{pmatrix}
+        = \begin{pmatrix} \Delta n_i \cdot u \\ \Delta n_i \cdot v \end{pmatrix},
+        \qquad \Delta n_0 = n_2 - n_1,\ \Delta n_1 = n_0 - n_2,\ \Delta n_2 = n_1 - n_0,
+
+    for the three unknowns e, f, g: the change of the normal along each edge
+    is II applied to the edge.
 
     Parameters
     ----------
@@ -69,16 +50,32 @@ def face_second_fundamental_forms(V, F=None, *, normals=None, _typeset=False):
         Triangles.
         Omit it to pass a mesh object (trimesh, PyVista) as `V`.
     normals : (n, 3) float array, optional
-        Vertex normals; default Max's weights (``vertex_normals(V, F, "max")``,
+        Vertex normals n_i; default Max's weights (``vertex_normals(V, F, "max")``,
         exact on a sphere, as trimesh2).
     _typeset : bool, optional
-        Private, for the book's errata page: use the typeset (wrong) second
-        components ``n_a . n_b`` (a scalar) instead of ``(n_a - n_b) . B``.
+        Private, for the book's exercise checker: the chapter's equations as
+        typeset (errata 5), second components ``n_a . n_b`` (a scalar)
+        instead of ``(n_a - n_b) . v``.
 
     Returns
     -------
     FaceSecondFundamentalForms
-        Named tuple ``(II, T, B)``; II is NaN on degenerate (zero-area) faces.
+        Named tuple ``(II, T, B)`` (T, B the frame u, v); II is NaN on
+        degenerate (zero-area) faces and on slivers too thin for a
+        well-conditioned fit.
+
+    Notes
+    -----
+    The chapter's equations carry four misprints that this function
+    corrects (errata 5-8): the second components are ``(n_a - n_b) . v``,
+    not ``(n_a . n_b) . v``; the edges are labelled by the opposite vertex;
+    the frame is orthonormal, not just orthogonal; and the six equations in
+    three unknowns are solved by least squares. Sign: curvlib's
+    ``II(a, b) = a . dn(b)`` with the faces' right-hand normals (a sphere of
+    radius R with outward faces has ``II = I / R``). The 3x3 normal
+    equations are solved in closed form on blocks of faces by
+    :func:`curvlib._rusink_core.face_forms_block`, the kernel that
+    :func:`rusinkiewicz_curvature` shares.
 
     References
     ----------
@@ -98,7 +95,7 @@ def face_second_fundamental_forms(V, F=None, *, normals=None, _typeset=False):
         N = vertex_normals_cm(np.ascontiguousarray(V.T), np.ascontiguousarray(F.T), len(V), "max").T
     else:
         N = check_normals(normals, len(V))
-    e, f, g, T, B, _, ok = _solve_face_forms(V, F, N, typeset=_typeset)
+    e, f, g, T, B, _, ok = (misprinted_face_forms if _typeset else face_forms)(V, F, N)
     II = np.stack([np.stack([e, f], axis=1), np.stack([f, g], axis=1)], axis=1)
     II[~ok] = np.nan
     return FaceSecondFundamentalForms(II, T, B)

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from ._degenerate import degenerate_faces
+from . import _tol
 from ._cm import dot
 from ._normals import vertex_normals_cm
 from ._rusink_core import rusinkiewicz_tensors
@@ -11,7 +11,6 @@ from ._areas import check_area, corner_area_array
 from .check_mesh import check_mesh, _mesh_arg
 
 __all__ = ["rusinkiewicz_curvature"]
-
 
 
 def _voronoi_corner_areas(V, F):
@@ -35,35 +34,28 @@ def _voronoi_corner_areas(V, F):
         ck = -0.25 * l2[:, j] * area / np.where(dk != 0, dk, 1.0)
         C[ob, j], C[ob, k] = cj[ob], ck[ob]
         C[ob, i] = area[ob] - cj[ob] - ck[ob]
-    C[degenerate_faces(cr, l2)] = 0.0
+    C[_tol.degenerate(cr, l2.max(axis=1))] = 0.0
     return C
 
 
-def rusinkiewicz_curvature(V, F=None, *, normals=None, area="mixed", _typeset=False):
+def rusinkiewicz_curvature(V, F=None, *, normals=None, area="mixed"):
     """Principal curvatures and directions by Rusinkiewicz's (2004) estimator, §5.7.1.
 
-    1. Vertex normals n_i (default Max's weights, exact on a sphere, as
-       trimesh2) and an arbitrary orthonormal tangent frame at each vertex.
-    2. Per face, the second fundamental form from the normal differences
-       along its edges, least squares (:func:`face_second_fundamental_forms`,
-       with the corrected equations of errata 5-8).
-    3. Each face tensor is moved to its three vertices: the vertex frame is
-       rotated about ``n_i x n_f`` into the face plane, the tensor expressed
-       in the rotated frame and accumulated with the weight
-       ``corner_area / vertex_area``.
-    4. The 2x2 vertex tensor is diagonalised in closed form.
+    1. At every vertex p a unit normal n_p (default Max's weights) and an
+       orthonormal tangent frame (t1, t2).
+    2. On every face f the second fundamental form II_f in the face frame
+       (u, v), by least squares from the normal differences along its edges
+       (:func:`face_second_fundamental_forms`).
+    3. At every vertex, the average over its faces
 
-    Pointwise, curvlib's convention (``+dn``: sphere positive, no sign
-    change needed), ``kmin <= kmax`` by value (trimesh2 orders by absolute
-    value). Exact to rounding on any mesh inscribed in a sphere with the
-    default normals. Flipping the faces negates and swaps kmin and kmax.
-    ``K = kmin kmax``, ``H = (kmin + kmax) / 2``.
+       ``II_p = sum_f (A_{f,p} / A_p) II_f(R t1, R t2)``
 
-    Boundary vertices get the average over the faces they have
-    (one-sided, not NaN). Degenerate (zero-area) faces, and slivers too thin
-    for a well-conditioned per-face fit, are skipped. Unreferenced vertices,
-    vertices all of whose faces are skipped, and vertices whose normal is
-    undefined (the face normals around them cancel) get NaN.
+       where R is the smallest rotation taking n_p to n_f (about
+       ``n_p x n_f``), ``A_{f,p}`` the corner area of p in f and
+       ``A_p = sum_f A_{f,p}``.
+    4. kmin <= kmax and their directions are the eigenvalues and
+       eigenvectors of the 2x2 II_p; ``K = kmin kmax``,
+       ``H = (kmin + kmax) / 2``.
 
     Parameters
     ----------
@@ -81,9 +73,6 @@ def rusinkiewicz_curvature(V, F=None, *, normals=None, area="mixed", _typeset=Fa
         (negative beside obtuse angles), ``"voronoi"`` (trimesh2's Voronoi
         regions clipped to the triangle, which differ from Meyer's on
         obtuse triangles).
-    _typeset : bool, optional
-        Private, for the errata page: use the typeset (wrong) equations of
-        the chapter (errata 5).
 
     Returns
     -------
@@ -100,6 +89,26 @@ def rusinkiewicz_curvature(V, F=None, *, normals=None, area="mixed", _typeset=Fa
     --------
     face_second_fundamental_forms, curvature, taubin_curvature
 
+    Notes
+    -----
+    Pointwise, in curvlib's convention (``+dn``: a sphere is positive, no
+    sign change needed); ``kmin <= kmax`` by value (trimesh2 orders by
+    absolute value). Exact to rounding on any mesh inscribed in a sphere
+    with the default normals (Max's weights are exact there, as in
+    trimesh2). Flipping the faces negates and swaps kmin and kmax. The face
+    forms use the corrected equations (errata 5-8).
+
+    Boundary vertices get the average over the faces they have (one-sided,
+    not NaN). Degenerate (zero-area) faces, and slivers too thin for a
+    well-conditioned per-face fit, are skipped. Unreferenced vertices,
+    vertices all of whose faces are skipped, and vertices whose normal is
+    undefined (the face normals around them cancel) get NaN.
+
+    Steps 2 and 3 run fused on blocks of faces in
+    :func:`curvlib._rusink_core.rusinkiewicz_tensors` (the rotation is
+    trimesh2's ``rot_coord_sys``); the 2x2 eigen-decomposition is closed
+    form.
+
     References
     ----------
     .. [1] S. Rusinkiewicz, "Estimating curvatures and their derivatives on
@@ -112,22 +121,17 @@ def rusinkiewicz_curvature(V, F=None, *, normals=None, area="mixed", _typeset=Fa
     >>> c = curvlib.rusinkiewicz_curvature(s.V, s.F)
     >>> bool(np.allclose(c.kmin, 0.5) and np.allclose(c.kmax, 0.5))
     True
-    >>> t = curvlib.rusinkiewicz_curvature(s.V, s.F, _typeset=True)   # errata 5
-    >>> print(np.round([t.kmin.mean(), t.kmax.mean()], 3))
-    [0.175 0.325]
     """
     area = check_area(area)
     V, F = check_mesh(*_mesh_arg(V, F))
     n = len(V)
-    # blocked per-face kernels on the transposed (coordinate-major) arrays, see _rusink_core
     VT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(F.T)
     NT = vertex_normals_cm(VT, FT, n, "max") if normals is None else np.ascontiguousarray(check_normals(normals, n).T)
     T1T, T2T = tangent_frames_cm(NT)
     if area in ("voronoi", "circumcentric"):   # a precomputed (m, 3) corner-area array
-        Cvor = corner_area_array(V, F, area)
-        ka, kb, kc, A = rusinkiewicz_tensors(VT, FT, NT, T1T, T2T, "voronoi", Cvor, typeset=_typeset)
+        ka, kb, kc, A = rusinkiewicz_tensors(VT, FT, NT, T1T, T2T, "voronoi", corner_area_array(V, F, area))
     else:
-        ka, kb, kc, A = rusinkiewicz_tensors(VT, FT, NT, T1T, T2T, area, None, typeset=_typeset)
+        ka, kb, kc, A = rusinkiewicz_tensors(VT, FT, NT, T1T, T2T, area)
     valid = (A > 0) & (np.sqrt(dot(NT, NT)) > 0.5)
     sA = np.where(valid, A, 1.0)
     kmin, kmax, dmin, dmax = principal_from_tensor(ka / sA, kb / sA, kc / sA, T1T.T, T2T.T)

@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 import curvlib
-from curvlib.rusinkiewicz_curvature import _voronoi_corner_areas
+from curvlib._areas import corner_area_array
 
-from ._curvature_meshes import assert_same_curvature, awkward_meshes, check_cylinder, check_frames, measured_order
+from ._curvature_meshes import awkward_meshes, check_cylinder, check_frames, measured_order
 
 
 def test_sphere_exact_with_max_normals():
@@ -20,12 +20,11 @@ def test_sphere_exact_with_max_normals():
     check_frames(c, curvlib.vertex_normals(s.V, s.F, "max"))
 
 
-def test_typeset_equations_give_the_wrong_sphere():
-    # errata 5: with the typeset second components the sphere of radius 2
-    # gives about (0.175, 0.325) instead of (0.5, 0.5)
+def test_typeset_equations_give_the_wrong_face_forms():
+    # errata 5: with the typeset second components the faces of a sphere of radius 2 see no
+    # turning of the normal along B: eigenvalues about (0, 0.5) instead of (0.5, 0.5) (the
+    # vertex averages, about (0.175, 0.325), are in test_reference_tensor)
     s = curvlib.shapes.icosphere(4, radius=2.0)
-    c = curvlib.rusinkiewicz_curvature(s.V, s.F, _typeset=True)
-    assert abs(c.kmin.mean() - 0.175) < 0.005 and abs(c.kmax.mean() - 0.325) < 0.005
     II = curvlib.face_second_fundamental_forms(s.V, s.F, _typeset=True).II
     assert np.abs(np.linalg.eigvalsh(II).mean(axis=0) - [0.0, 0.5]).max() < 0.01
 
@@ -52,7 +51,7 @@ def test_corner_area_options(area):
 
 def test_voronoi_corner_areas_sum_to_area_and_differ_from_meyer_on_obtuse():
     V = np.array([[0.0, 0, 0], [4, 0, 0], [2, 1, 0]])   # obtuse at vertex 2
-    C = _voronoi_corner_areas(V, np.array([[0, 1, 2]]))
+    C = corner_area_array(V, np.array([[0, 1, 2]]), "voronoi")
     np.testing.assert_allclose(C.sum(), 2.0)
     # acute corners: l^2 tan(theta) / 8 of the adjacent edge (5 * 0.5 / 8)
     np.testing.assert_allclose(C[0], [0.3125, 0.3125, 1.375])
@@ -75,58 +74,6 @@ def test_errors():
 
 
 # --- the blocked implementation (curvlib._rusink_core) against the plain formulas -------------
-
-def _rotate_frames(T1, T2, N_old, N_new):
-    """Minimal rotation (about ``N_old x N_new``) of the tangent frames into the plane of N_new.
-
-    trimesh2's ``rot_coord_sys`` on whole arrays (the blocked kernel in
-    ``curvlib._rusink_core`` does it in place); where the normals are
-    opposite the frames are negated.
-    """
-    ndot = np.einsum("ij,ij->i", N_old, N_new)
-    perp = N_new - ndot[:, None] * N_old
-    opposite = ndot <= -1.0 + 1e-15
-    dperp = (N_old + N_new) / np.where(opposite, 1.0, 1.0 + ndot)[:, None]
-    R1 = T1 - dperp * np.einsum("ij,ij->i", T1, perp)[:, None]
-    R2 = T2 - dperp * np.einsum("ij,ij->i", T2, perp)[:, None]
-    R1[opposite], R2[opposite] = -T1[opposite], -T2[opposite]
-    return R1, R2
-
-
-def _reference_rusinkiewicz(V, F, area="mixed"):
-    """The estimator written out on whole arrays (the unblocked formulas of the module's history)."""
-    from curvlib._tensor_frames import principal_from_tensor, result, tangent_frames
-    from curvlib.face_second_fundamental_forms import face_second_fundamental_forms
-
-    n = len(V)
-    N = curvlib.vertex_normals(V, F, weighting="max")
-    T1, T2 = tangent_frames(N)
-    r = face_second_fundamental_forms(V, F)
-    ok = np.isfinite(r.II).all(axis=(1, 2))
-    e, f, g = (np.where(ok, x, 0.0) for x in (r.II[:, 0, 0], r.II[:, 0, 1], r.II[:, 1, 1]))
-    nf = np.cross(r.T, r.B)
-    C = _voronoi_corner_areas(V, F) if area == "voronoi" else curvlib.corner_areas(V, F, kind=area)
-    C = np.where(ok[:, None], C, 0.0)
-    A = np.bincount(F.ravel(), weights=C.ravel(), minlength=n)
-    k = np.zeros((3, n))
-    for j in range(3):
-        vj = F[:, j]
-        R1, R2 = _rotate_frames(T1[vj], T2[vj], N[vj], nf)
-        u1, v1 = np.einsum("ij,ij->i", R1, r.T), np.einsum("ij,ij->i", R1, r.B)
-        u2, v2 = np.einsum("ij,ij->i", R2, r.T), np.einsum("ij,ij->i", R2, r.B)
-        # II(R_a, R_b) for (a, b) = (1, 1), (1, 2), (2, 2)
-        for q, (p, s, pp, ss) in enumerate(((u1, v1, u1, v1), (u1, v1, u2, v2), (u2, v2, u2, v2))):
-            k[q] += np.bincount(vj, weights=C[:, j] * (e * p * pp + f * (p * ss + s * pp) + g * s * ss), minlength=n)
-    valid = (A > 0) & (np.linalg.norm(N, axis=1) > 0.5)
-    sA = np.where(valid, A, 1.0)
-    return result(*principal_from_tensor(k[0] / sA, k[1] / sA, k[2] / sA, T1, T2), valid)
-
-
-@pytest.mark.parametrize("area", ["mixed", "barycentric", "voronoi"])
-def test_blocked_equals_plain_formulas(area):
-    for _name, V, F in awkward_meshes():
-        assert_same_curvature(curvlib.rusinkiewicz_curvature(V, F, area=area), _reference_rusinkiewicz(V, F, area))
-
 
 @pytest.mark.parametrize("block", [pytest.param(1, marks=pytest.mark.slow), 7, 64])  # BLOCK = 1: ~14 s loaded
 def test_block_size_does_not_matter(monkeypatch, block):
