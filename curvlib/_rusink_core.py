@@ -20,6 +20,7 @@ ill-conditioned (:data:`curvlib._tol.FACE_FORM_CONDITION`).
 import numpy as np
 
 from . import _tol
+from ._areas import corner_areas_block
 from ._cm import axpy, blocks, cross, dot, edges, gather
 from ._cm import axpy as _axpy, cross as _cross, dot as _dot, edges as _edges, gather as _gather  # noqa: F401 (re-exported until every kernel imports _cm)
 
@@ -134,23 +135,12 @@ def misprinted_face_forms(V, F, N):
 
 
 def _corner_areas_block(r, kind):
-    """(3,) list of (b,) corner areas of ``vertex_areas._corner_areas`` (mixed or barycentric)
-    from the block dict `r` of :func:`face_forms_block`; arbitrary on its degenerate faces
-    (the caller zeroes every face that is not ``ok``)."""
-    e, l2, cn = r["e"], r["l2"], r["cn"]
-    area = 0.5 * cn
-    if kind == "barycentric":
-        return [area / 3.0] * 3
-    a2 = (l2[2], l2[0], l2[1])                            # |a_i|^2 = |e_{i+2}|^2
-    dot = [-_dot(e[(i + 1) % 3], e[(i + 2) % 3]) for i in range(3)]  # a_i . b_i
-    cot = [d / r["scn"] for d in dot]
-    C = [_dot((a2[i], a2[(i + 2) % 3]), (cot[(i + 2) % 3], cot[(i + 1) % 3])) for i in range(3)]
-    for x in C:
-        x /= 8.0
-    obtuse = [d < 0 for d in dot]
-    any_obtuse = obtuse[0] | obtuse[1] | obtuse[2]
-    half, quarter = area / 2.0, area / 4.0
-    return [np.where(any_obtuse, np.where(obtuse[i], half, quarter), C[i]) for i in range(3)]
+    """(3,) list of (b,) corner areas (mixed or barycentric) from the block dict `r` of
+    :func:`face_forms_block`, by :func:`curvlib._areas.corner_areas_block`; 0 on the faces that are
+    not ``ok`` (which the caller zeroes too)."""
+    e = r["e"]
+    d = [0.0 - dot(e[(i + 1) % 3], e[(i + 2) % 3]) for i in range(3)]
+    return corner_areas_block(d, r["cn"], r["l2"], r["ok"], kind)
 
 
 def rusinkiewicz_tensors(VT, FT, NT, T1T, T2T, area, Cvor=None):
