@@ -84,12 +84,23 @@ grade: setup
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python scripts/grade.py "$(SUBMISSIONS)" --out "$(GRADE_OUT)" \
 	  --timeout $(GRADE_TIMEOUT) --jobs $(GRADE_JOBS)
 
+# The library tests run on every core (pytest-xdist, at most TEST_JOBS workers; each test file stays on one
+# worker, so a file's module fixtures and the sympy surfaces it derives are made once). The book tests share
+# one strict build and one browser (session fixtures in tests/book/conftest.py): they run after, in one process.
+# Both runs always happen; make fails if either did. --durations shows where the time goes.
+TEST_JOBS ?= 4
+XDIST := -n auto --maxprocesses $(TEST_JOBS) --dist loadfile
+DURATIONS := --durations=25
+
 test: setup-test
-	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python -m pytest
+	@status=0; \
+	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python -m pytest -m "not book" $(XDIST) $(DURATIONS) || status=$$?; \
+	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python -m pytest -m book $(DURATIONS) || status=$$?; \
+	exit $$status
 
 # the fast set: no book build, no browser, no test marked slow (make test runs those too)
 test-lib: setup
-	$(BIN)/python -m pytest -m "not book and not slow"
+	$(BIN)/python -m pytest -m "not book and not slow" $(XDIST) $(DURATIONS)
 
 serve:
 	$(BIN)/python -m http.server --directory _build/html --bind 127.0.0.1 8000
