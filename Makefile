@@ -93,7 +93,7 @@ XDIST := -n auto --maxprocesses $(TEST_JOBS) --dist loadfile
 DURATIONS := --durations=25
 
 test: setup-test
-	@status=0; \
+	status=0; \
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python -m pytest -m "not book" $(XDIST) $(DURATIONS) || status=$$?; \
 	PATH="$(CURDIR)/$(BIN):$$PATH" $(BIN)/python -m pytest -m book $(DURATIONS) || status=$$?; \
 	exit $$status
