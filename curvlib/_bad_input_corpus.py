@@ -332,13 +332,13 @@ def targets():
 
 def unsupported_vertices(V, F):
     """Vertices with no estimate by the documented rule: unreferenced, or all of their faces degenerate."""
-    from ._degenerate import degenerate_faces
+    from ._tol import degenerate
 
     V, F = np.asarray(V, dtype=float), np.asarray(F, dtype=np.int64)
     a, b = V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]
     with np.errstate(over="ignore", invalid="ignore"):
         l_sq = np.stack([((V[F[:, (k + 2) % 3]] - V[F[:, (k + 1) % 3]]) ** 2).sum(1) for k in range(3)], axis=1)
-        ok = ~degenerate_faces(np.linalg.norm(np.cross(a, b), axis=1), l_sq)
+        ok = ~degenerate(np.linalg.norm(np.cross(a, b), axis=1), l_sq.max(axis=1))
     good = np.zeros(len(V), dtype=bool)
     good[F[ok].ravel()] = True
     return ~good
