@@ -26,6 +26,7 @@ def _shot_vs_series(S, point, exact):
     return shot, (C5, A5), (C7, A7)
 
 
+@pytest.mark.slow  # convergence study: observed orders against geodesics shot at 3 radii, ~9 s quiet
 @pytest.mark.parametrize("S, point, exact", [
     (BUMPY, P, True),                                                    # exact rationals, F != 0, K < 0
     pytest.param(catalogue.ellipsoid(1, 2, 3), (sp.Rational(1, 2), sp.Rational(1, 3)), False,   # general point, floats
