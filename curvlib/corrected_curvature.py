@@ -34,55 +34,23 @@ def _face_measures(V, F, U):
 
 
 def corrected_curvature(V, F=None, *, rings=None, radius=None, normals=None, hk="tensor"):
-    """Curvatures from the interpolated corrected curvature measures (CGAL 6's estimator).
+    """Curvatures from the interpolated corrected curvature measures (Lachaud et al. 2020).
 
     With the vertex normals u linearly interpolated on each face
-    ``(x0, x1, x2)`` and ``ū = (u0 + u1 + u2) / 3``:
+    ``(x0, x1, x2)``, ``ū = (u0 + u1 + u2) / 3``, ``x0j = xj - x0`` and
+    ``u0j = uj - u0``, the face's measures are
 
-    - ``mu0 = ½ ū.((x1 - x0) x (x2 - x0))`` (corrected area),
+    - ``mu0 = ½ ū.(x01 x x02)`` (corrected area),
     - ``mu1 = ½ ū.((u2 - u1) x x0 + (u0 - u2) x x1 + (u1 - u0) x x2)``
       (corrected mean curvature, ``~ 2 H mu0``),
     - ``mu2 = ½ u0.(u1 x u2)`` (corrected Gaussian curvature, ``~ K mu0``),
-    - ``muXY = ½ ((x01 x ū) ⊗ u02 - (x02 x ū) ⊗ u01)``, ``x0j = xj - x0``,
-      ``u0j = uj - u0`` (the anisotropic measure, ``muXY[X, Y] = ½ ū.(u02[Y]
-      (X x x01) - u01[Y] (X x x02))``, as in CGAL), ``~ -II mu0``.
+    - ``muXY = ½ ((x01 x ū) ⊗ u02 - (x02 x ū) ⊗ u01)`` (the anisotropic
+      measure, ``~ -II mu0``).
 
-    Per vertex the measures are summed over a neighbourhood: the faces that
-    touch its ``(rings - 1)``-ring (default 1: the incident faces), or, with
-    ``radius=r`` instead, the faces that touch a vertex within Euclidean
-    distance r of it (and always its incident faces), the ball B(v, r) of
-    the paper [1]_ up to the faces its rim cuts, which count whole (the
-    same ball as :func:`normal_cycle_curvature`'s `radius`). A fixed r
-    stands still as the mesh is refined, where rings shrink with the edges;
-    a larger r averages more (noise, and real features). The ball is
-    Euclidean: where two sheets of the surface come closer than r it takes
-    faces of both, use `rings` there. The
-    principal curvatures and directions are the eigen-decomposition of
-    ``-sym(sum muXY) / sum mu0`` restricted to the vertex's tangent plane
-    (orthonormal frame of its normal u), as CGAL does (it adds a large
-    multiple of ``u u^T`` to push the normal eigenvalue away; restricting to
-    the tangent plane is the same). The measures converge (to the smooth
-    ones) when the normals do; with exact normals on a sphere mu1 gives
-    ``H = 1/R`` to rounding.
-
-    H and K: by default (``hk="tensor"``) they are those of the principal
-    curvatures, ``H = (kmin + kmax) / 2`` and ``K = kmin kmax``, the rule
-    every curvlib estimator follows. The paper [1]_ (and CGAL, which returns
-    them as separate maps) also estimates H and K by the scalar measures,
-    ``H = sum mu1 / (2 sum mu0)`` and ``K = sum mu2 / sum mu0``; these are
-    not the trace and determinant of the anisotropic tensor on a given mesh
-    (they agree only in the limit), so on a coarse or sharp mesh they differ
-    from the tensor's (on pyvista's airplane by up to 3.9, where the
-    measures' ``|H|`` reaches 5.8). ``hk="measures"`` returns them in the K and H fields,
-    beside the tensor's kmin, kmax: the one documented exception to
-    ``H = (kmin + kmax) / 2``, for when the scalar measures themselves are
-    wanted (on clean tori their H and K errors are about half the tensor's).
-
-    Pointwise, curvlib's convention (sphere positive); flipping the faces
-    (and the normals) negates H, kmin, kmax and swaps kmin with kmax.
-    Boundary vertices get the one-sided sums (not NaN). Degenerate faces
-    have zero measures. Unreferenced vertices and vertices whose summed
-    mu0 is not positive get NaN.
+    At a vertex they are summed over a neighbourhood B (default: its
+    incident faces), and kmin <= kmax with their directions are the
+    eigenpairs of ``-sym(sum_B muXY) / sum_B mu0`` restricted to the
+    vertex's tangent plane; ``K = kmin kmax``, ``H = (kmin + kmax) / 2``.
 
     Parameters
     ----------
@@ -114,6 +82,45 @@ def corrected_curvature(V, F=None, *, rings=None, radius=None, normals=None, hk=
     MeshError
         For a bad `rings`, `radius` (not a positive finite number), `hk` or
         `normals`, or for `rings` and `radius` given together.
+
+    Notes
+    -----
+    The neighbourhood: with `rings`, the faces that touch the vertex's
+    ``(rings - 1)``-ring; with ``radius=r``, the faces that touch a vertex
+    within Euclidean distance r of it (and always its incident faces), the
+    ball B(v, r) of the paper [1]_ up to the faces its rim cuts, which count
+    whole (the same ball as :func:`normal_cycle_curvature`'s `radius`). A
+    fixed r stands still as the mesh is refined, where rings shrink with the
+    edges; a larger r averages more (noise, and real features). The ball is
+    Euclidean: where two sheets of the surface come closer than r it takes
+    faces of both, use `rings` there.
+
+    The tangent-plane restriction is what CGAL 6 does in effect (it adds a
+    large multiple of ``u u^T`` to push the normal eigenvalue away). The
+    measures converge (to the smooth ones) when the normals do; with exact
+    normals on a sphere mu1 gives ``H = 1/R`` to rounding.
+
+    H and K: by default (``hk="tensor"``) those of the principal
+    curvatures, the rule every curvlib estimator follows. The paper [1]_
+    (and CGAL, which returns them as separate maps) also estimates H and K
+    by the scalar measures, ``H = sum mu1 / (2 sum mu0)`` and
+    ``K = sum mu2 / sum mu0``; these are not the trace and determinant of
+    the anisotropic tensor on a given mesh (they agree only in the limit),
+    so on a coarse or sharp mesh they differ from the tensor's (on
+    pyvista's airplane by up to 3.9, where the measures' ``|H|`` reaches
+    5.8). ``hk="measures"`` returns them in the K and H fields, beside the
+    tensor's kmin, kmax: the one documented exception to
+    ``H = (kmin + kmax) / 2``, for when the scalar measures themselves are
+    wanted (on clean tori their H and K errors are about half the tensor's).
+
+    Pointwise, curvlib's convention (sphere positive); flipping the faces
+    (and the normals) negates H, kmin, kmax and swaps kmin with kmax.
+    Boundary vertices get the one-sided sums (not NaN). Degenerate faces
+    have zero measures. Unreferenced vertices and vertices whose summed
+    mu0 is not positive get NaN. The per-face measures are computed on
+    blocks of faces (:func:`curvlib._rusink_core.corrected_measures`, the
+    anisotropic part symmetrised, six numbers per face) and summed by one
+    ``bincount`` per measure, a sparse face-star product or the ball sums.
 
     References
     ----------

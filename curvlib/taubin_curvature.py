@@ -14,32 +14,19 @@ __all__ = ["taubin_curvature"]
 def taubin_curvature(V, F=None):
     """Principal curvatures and directions by Taubin's (1995) tensor, §5.7.1.
 
-    For every vertex v with (area-weighted) unit normal n and every
-    neighbour u: the unit tangent ``T = normalize((I - n n^T)(u - v))`` and
-    the normal curvature of the circle through u tangent at v,
-    ``kappa = -2 n.(u - v) / |u - v|^2`` (errata 3: the chapter's
-    ``+2 n.(u - v)/...`` has Definition 5.2's sign; ours makes a sphere
-    positive). With weights ``w_vu`` proportional to the area of the one or
-    two faces at edge vu, normalised to sum 1 at v,
-    ``M = sum_u w_vu kappa_vu T T^T``. M is restricted to the tangent plane
-    (an orthonormal tangent basis, errata 10: the normal eigenvalue 0 of the
-    3x3 matrix cannot be told apart by ordering), its eigenvalues
-    ``l1 <= l2`` are inverted as ``kmin = 3 l1 - l2``, ``kmax = 3 l2 - l1``
-    (errata 9), the directions are its eigenvectors.
+    At every vertex v with unit normal n (area-weighted) and every
+    neighbour u, with ``t_vu = (I - n n^T)(u - v) / |(I - n n^T)(u - v)|``,
 
-    Pointwise values in curvlib's convention: a sphere of radius R gives
-    ``kmin = kmax = 1/R`` up to discretisation; flipping the faces negates
-    and swaps kmin and kmax. ``K = kmin kmax``, ``H = (kmin + kmax) / 2``.
+    ``kappa_vu = -2 n.(u - v) / |u - v|^2``  (the normal curvature of the
+    circle through u tangent at v), and
 
-    Known flaw, kept (errata 12): the estimate does not converge in
-    general. ``sum w T T^T`` is isotropic only for a continuum of
-    directions; on a regular grid of a graph surface the few edge
-    directions make it biased at every resolution.
+    ``M_v = sum_u w_vu kappa_vu t_vu t_vu^T``
 
-    Boundary vertices get a one-sided estimate (only the neighbours there
-    are): biased, not NaN. Unreferenced vertices, and vertices all of whose
-    faces are degenerate (no normal), get NaN. A degenerate face has zero
-    area and so gives zero weight to its edges.
+    with ``w_vu`` proportional to the area of the one or two faces at the
+    edge vu, normalised to ``sum_u w_vu = 1``. In the tangent plane M_v has
+    eigenvalues ``l1 <= l2``; ``kmin = 3 l1 - l2``, ``kmax = 3 l2 - l1``, the
+    directions are its eigenvectors, ``K = kmin kmax``,
+    ``H = (kmin + kmax) / 2``.
 
     Parameters
     ----------
@@ -59,6 +46,30 @@ def taubin_curvature(V, F=None):
     See Also
     --------
     curvature, rusinkiewicz_curvature
+
+    Notes
+    -----
+    Three of the chapter's formulas are corrected (errata 3, 9, 10): the
+    sign of kappa (the chapter's ``+2 n.(u - v)/...`` has Definition 5.2's
+    sign; ours makes a sphere positive), the inversion ``3 l1 - l2``, and
+    the restriction of M to an orthonormal tangent basis (the normal
+    eigenvalue 0 of the 3x3 matrix cannot be told apart by ordering).
+    Pointwise, in curvlib's convention: a sphere of radius R gives
+    ``kmin = kmax = 1/R`` up to discretisation; flipping the faces negates
+    and swaps kmin and kmax.
+
+    Known flaw, kept (errata 12): the estimate does not converge in
+    general. ``sum w t t^T`` is isotropic only for a continuum of
+    directions; on a regular grid of a graph surface the few edge
+    directions make it biased at every resolution.
+
+    Boundary vertices get a one-sided estimate (only the neighbours there
+    are): biased, not NaN. Unreferenced vertices, and vertices all of whose
+    faces are degenerate (no normal), get NaN. A degenerate face has zero
+    area and so gives zero weight to its edges. The sums run on blocks of
+    faces (:func:`curvlib._rusink_core.taubin_sums`): every face adds, at
+    each corner, the terms of its two edges weighted by its area, so no edge
+    table is built.
 
     References
     ----------

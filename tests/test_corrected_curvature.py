@@ -1,11 +1,10 @@
 """Tests of curvlib.corrected_curvature (interpolated corrected curvature measures)."""
 
-import sys
-
 import numpy as np
 import pytest
 
 import curvlib
+from curvlib.testing.reference import tensor as reference
 
 from ._curvature_meshes import check_cylinder, check_frames, measured_order
 
@@ -22,11 +21,10 @@ def test_sphere_exact_normals():
 def test_total_gaussian_measure_converges_to_4_pi():
     # sum of mu2 = sum of the planar triangles' "areas" u0.(u1 x u2)/2 of the Gauss
     # image: it tends to 4 pi, second order (ratio ~4 per level)
-    mod = sys.modules["curvlib.corrected_curvature"]     # the module (the name is the function)
     gaps = []
     for level in (2, 3, 4):
         s = curvlib.shapes.icosphere(level)
-        gaps.append(4 * np.pi - mod._face_measures(s.V, s.F, s.N)[2].sum())
+        gaps.append(4 * np.pi - reference.corrected_measures(s.V, s.F, s.N)[2].sum())
     assert gaps[0] / gaps[1] > 3.5 and gaps[1] / gaps[2] > 3.5 and 0 < gaps[2] < 0.03, gaps
 
 
@@ -59,34 +57,6 @@ def test_hk_option():
         curvlib.corrected_curvature(s.V, s.F, hk="both")
 
 
-@pytest.mark.parametrize("rings", [1, 2])
-def test_blocked_measures_equal_the_plain_formulas(rings):
-    """The blocked, coordinate-major measures (symmetrised anisotropic part only) summed per vertex
-    equal the plain whole-array formulas of _face_measures summed through face_star, on a noisy
-    sphere and an open cap (1e-12 relative; measured 1e-15)."""
-    from curvlib._neighbourhoods import face_star
-    from curvlib._tensor_frames import principal_from_tensor, tangent_frames
-
-    mod = sys.modules["curvlib.corrected_curvature"]     # the module (the name is the function)
-    rng = np.random.default_rng(6)
-    s = curvlib.shapes.icosphere(3)
-    cap = curvlib.shapes.spherical_cap(3)
-    for V, F in [(s.V + 0.02 * rng.normal(size=s.V.shape), s.F), (cap.V, cap.F)]:
-        U = curvlib.vertex_normals(V, F, weighting="max")
-        mu0, mu1, mu2, muXY = mod._face_measures(V, F, U)
-        S = face_star(F, len(V), rings) @ np.c_[mu0, mu1, mu2, muXY.reshape(-1, 9)]
-        M = S[:, 3:].reshape(-1, 3, 3)
-        M = 0.5 * (M + np.swapaxes(M, 1, 2))
-        T1, T2 = tangent_frames(U)
-        ab = [-np.einsum("ni,nij,nj->n", P, M, Q) / S[:, 0] for P, Q in ((T1, T1), (T1, T2), (T2, T2))]
-        kmin, kmax, _, _ = principal_from_tensor(*ab, T1, T2)
-        c = curvlib.corrected_curvature(V, F, rings=rings, hk="measures")
-        np.testing.assert_allclose(c.H, S[:, 1] / (2 * S[:, 0]), rtol=1e-12, atol=1e-12)
-        np.testing.assert_allclose(c.K, S[:, 2] / S[:, 0], rtol=1e-12, atol=1e-12)
-        np.testing.assert_allclose(c.kmin, kmin, rtol=1e-12, atol=1e-12)
-        np.testing.assert_allclose(c.kmax, kmax, rtol=1e-12, atol=1e-12)
-
-
 def test_measures_and_tensor_differ_on_a_real_mesh():
     """The docstring's example: on pyvista's airplane the scalar measures' H is up to 3.9 away from
     the tensor's (measured 3.93, where the measures' |H| peaks at 5.80)."""
@@ -105,13 +75,12 @@ def _mean_edge(V, F):
 
 
 def _reference_corrected(V, F, star):
-    """The corrected curvatures from the plain whole-array measures (_face_measures) summed over the
+    """The corrected curvatures from the reference measures (testing.reference.tensor) summed over the
     faces marked in the dense (n, m) 0/1 `star`: returns (tensor result, H and K of the measures)."""
     from curvlib._tensor_frames import Curvature, principal_from_tensor, tangent_frames
 
-    mod = sys.modules["curvlib.corrected_curvature"]     # the module (the name is the function)
     U = curvlib.vertex_normals(V, F, weighting="max")
-    mu0, mu1, mu2, muXY = mod._face_measures(V, F, U)
+    mu0, mu1, mu2, muXY = reference.corrected_measures(V, F, U)
     S = star @ np.c_[mu0, mu1, mu2, muXY.reshape(-1, 9)]
     valid = (S[:, 0] > 0) & (np.einsum("ij,ij->i", U, U) > 0.25)
     s0 = np.where(valid, S[:, 0], 1.0)
