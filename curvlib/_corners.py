@@ -5,14 +5,17 @@ two edge vectors at every corner; computing them, their cross and dot
 products once, in a coordinate-major layout (every coordinate of every
 corner a contiguous array of length m: no ``np.roll`` / ``np.cross``
 temporaries, no strided access), is most of the work of the cheap
-estimators. Products are formed in the order of ``np.cross``, so the values
-equal those of the formulas the functions used before up to the last bit of
-the dot products' summation order.
+estimators. The arithmetic is that of :mod:`curvlib._cm` (its edges, cross
+and dot products); the two edges at corner i are ``a_i = e_{i+2}`` and
+``b_i = -e_{i+1}`` in its convention (``e_i`` opposite corner i), so
+``a2[i] = |e_{i+2}|^2``.
 """
 
 from typing import NamedTuple
 
 import numpy as np
+
+from ._cm import cross, dot, edges
 
 
 class Corners(NamedTuple):
@@ -32,42 +35,25 @@ class Corners(NamedTuple):
     """(3 m,): vertex of every corner, corner-major (``F.T.ravel()``), for ``np.bincount``."""
 
 
-def cross3(a, b):
-    """Cross product over the first axis (coordinates first), in ``np.cross``'s order."""
-    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
-    np.subtract(a[1] * b[2], a[2] * b[1], out=out[0])
-    np.subtract(a[2] * b[0], a[0] * b[2], out=out[1])
-    np.subtract(a[0] * b[1], a[1] * b[0], out=out[2])
-    return out
-
-
-def dot3(a, b):
-    """Dot product over the first axis (coordinates first)."""
-    out = a[0] * b[0]
-    out += a[1] * b[1]
-    out += a[2] * b[2]
-    return out
-
-
 def corners(V, F):
-    """:class:`Corners` of a checked mesh (float64 V, int64 F)."""
+    """:class:`Corners` of a checked mesh (float64 V, int64 F).
+
+    From the edges of :func:`curvlib._cm.edges` (``e_i`` opposite corner i):
+    ``a_i = e_{i+2}`` and ``b_i = 0 - e_{i+1}`` (equal to ``p_{i+2} - p_i``
+    bit for bit, +0 where two coordinates coincide).
+    """
     m = len(F)
     VT = np.ascontiguousarray(V.T)
     FT = np.ascontiguousarray(F.T)
+    e = edges(VT, FT, slice(0, m))
     a = np.empty((3, 3, m))
-    for k in range(3):
-        p0, p1, p2 = VT[k][FT[0]], VT[k][FT[1]], VT[k][FT[2]]
-        np.subtract(p1, p0, out=a[k, 0])
-        np.subtract(p2, p1, out=a[k, 1])
-        np.subtract(p0, p2, out=a[k, 2])
     b = np.empty((3, 3, m))
-    for k in range(3):
-        p0, p1, p2 = VT[k][FT[0]], VT[k][FT[1]], VT[k][FT[2]]
-        np.subtract(p2, p0, out=b[k, 0])   # differences, not -a: keeps the sign of zeros
-        np.subtract(p0, p1, out=b[k, 1])
-        np.subtract(p1, p2, out=b[k, 2])
-    c = cross3(a, b)
-    return Corners(a, b, c, np.sqrt(dot3(c, c)), dot3(a, b), dot3(a, a), FT.ravel())
+    for i in range(3):
+        for k in range(3):
+            a[k, i] = e[(i + 2) % 3][k]
+            np.subtract(0.0, e[(i + 1) % 3][k], out=b[k, i])
+    c = np.array(cross(a, b))
+    return Corners(a, b, c, np.sqrt(dot(c, c)), dot(a, b), dot(a, a), FT.ravel())
 
 
 def corner_sum(c, w, n):
