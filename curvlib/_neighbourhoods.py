@@ -76,7 +76,7 @@ def one_ring(F, n):
 def one_ring_from_edges(lo, hi, n, dtype=np.int32):
     """(n, n) canonical CSR of ones: the adjacency of the unique edges ``lo < hi`` plus the diagonal.
 
-    The edges sorted by ``(lo, hi)`` (as :func:`curvlib._ncycle_core.halfedge_twins`
+    The edges sorted by ``(lo, hi)`` (as :func:`curvlib._halfedge.twins`
     returns them); the pattern is assembled row by row (lower neighbours,
     the vertex, upper neighbours) without a COO conversion, about twice as
     fast as :func:`one_ring` for a caller that has the edges already. The
