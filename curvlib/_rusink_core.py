@@ -22,14 +22,9 @@ import numpy as np
 from . import _tol
 from ._areas import corner_areas_block
 from ._cm import axpy, blocks, cross, dot, edges, gather
-from ._cm import axpy as _axpy, cross as _cross, dot as _dot, edges as _edges, gather as _gather  # noqa: F401 (re-exported until every kernel imports _cm)
 
 BLOCK = 1 << 14
 """Faces per block: about 60 live (b,) float arrays of 128 kB fit in the L2/L3 caches."""
-
-
-def _blocks(m):  # for the kernels that still import it (until they use _cm.blocks)
-    return blocks(m, BLOCK)
 
 
 def face_forms_block(VT, NT, FT, s):

@@ -66,9 +66,6 @@ def tangent_frames_cm(NT):
     return T1, np.array(cross(NT, T1))
 
 
-_tangent_frames_cm = tangent_frames_cm  # old name, until normal_cycle_curvature imports the new one
-
-
 def eig_sym2(a, b, c):
     """Eigen-decomposition of the symmetric tensors ``[[a, b], [b, c]]``, closed form.
 
