@@ -21,8 +21,12 @@ product and the edge vector both change sign.
 import numpy as np
 import scipy.sparse as sp
 
-from ._cm import cross, dot, edges, gather
+from ._cm import blocks, cross, dot, edges, gather
+from ._normals import unit_face_normals
 from .check_mesh import MeshError, _some
+
+BLOCK = 1 << 14
+"""Faces per block of :func:`edge_dihedral_angles`."""
 
 
 def twins(FT, n):
@@ -89,6 +93,28 @@ def dihedral_block(VT, FT, nfT, fok, twin, s):
         angles.append(np.where((gf >= 0) & fok[s] & fok[gf], np.arctan2(y, x), 0.0))
         lengths.append(length)
     return e, lengths, angles
+
+
+def edge_dihedral_angles(VT, FT, face_edge, k):
+    """(k,) signed dihedral angle of every unique edge, from the half-edges.
+
+    `face_edge` is :func:`curvlib.edges`' (m, 3) edge index of every half-edge
+    and k the number of unique edges. The two half-edges of an edge carry
+    the same angle bit for bit, so either one's is the edge's; 0 where
+    :func:`dihedral_block` gives none.
+    """
+    n = VT.shape[1]
+    m = FT.shape[1]
+    nf, _ = unit_face_normals(VT, FT)
+    fok = (nf[0] != 0) | (nf[1] != 0) | (nf[2] != 0)
+    twin = twins(FT, n)[0]
+    theta = np.zeros(k)
+    for s in blocks(m, BLOCK):
+        _, _, angles = dihedral_block(VT, FT, nf, fok, twin, s)
+        for i in range(3):
+            has = twin[i, s] >= 0
+            theta[face_edge[s, i][has]] = angles[i][has]
+    return theta
 
 
 def stable_order(keys, k):

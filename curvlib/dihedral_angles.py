@@ -2,11 +2,9 @@
 
 import numpy as np
 
+from ._halfedge import edge_dihedral_angles
 from .check_mesh import check_mesh, _mesh_arg
-from ._halfedge import edge_face_pairs
 from .edges import edges
-from ._corners import corners
-from .face_normals import _face_normals
 
 __all__ = ["dihedral_angles"]
 
@@ -14,20 +12,18 @@ __all__ = ["dihedral_angles"]
 def dihedral_angles(V, F=None):
     """Signed angle between the normals of the two faces at every edge.
 
-    ``theta_e`` is the angle by which the normal turns across edge e
-    (pi minus the interior dihedral angle): 0 where the two faces are
-    coplanar, positive where the surface is convex with respect to the
-    normals (a ridge, seen from the side the normals point to; every edge
-    of a convex polyhedron with outward normals), negative at a valley,
-    in ``(-pi, pi]``. ``l_e * theta_e / 2`` is the integrated mean curvature
-    of the edge (Steiner's formula), see ``mean_curvature(method="dihedral")``.
+    At an edge e with unit face normals n1, n2 on its two faces, traversed
+    as the vector e by the first,
 
-    Edges without a defined angle get 0 (never NaN), documented here:
-    boundary edges (one face); non-manifold edges (three or more faces,
-    including edges of duplicated faces); edges whose two faces are
-    inconsistently oriented (see :func:`misoriented_edges`: the sign is
-    undefined there); edges next to a degenerate face (no normal, see
-    :func:`face_normals`).
+        theta_e = atan2((n1 x n2) . e, (n1 . n2) |e|),
+
+    the angle by which the normal turns across e (pi minus the interior
+    dihedral angle): 0 where the two faces are coplanar, positive where the
+    surface is convex with respect to the normals (a ridge, seen from the
+    side the normals point to; every edge of a convex polyhedron with
+    outward normals), negative at a valley, in ``(-pi, pi]``. ``l_e theta_e / 2``
+    is the integrated mean curvature of the edge (Steiner's formula), see
+    ``mean_curvature(method="dihedral")``.
 
     Parameters
     ----------
@@ -43,6 +39,18 @@ def dihedral_angles(V, F=None):
         One angle per unique edge, aligned with ``curvlib.edges(F).E``;
         radians. Flipping the orientation of all faces negates it.
 
+    Notes
+    -----
+    Edges without a defined angle get 0 (never NaN): boundary edges (one
+    face); non-manifold edges (three or more faces, including edges of
+    duplicated faces); edges whose two faces are inconsistently oriented
+    (see :func:`misoriented_edges`: the sign is undefined there); edges
+    next to a degenerate face (no normal, see :func:`face_normals`).
+
+    The angle is computed on half-edges (:mod:`curvlib._halfedge`): the two
+    half-edges of an edge give the same number to the last bit, since the
+    cross product and the edge vector both change sign.
+
     Examples
     --------
     Two unit squares' halves folded to a right angle along the x-axis:
@@ -56,17 +64,5 @@ def dihedral_angles(V, F=None):
     ([[0, 1]], 1.0)
     """
     V, F = check_mesh(*_mesh_arg(V, F))
-    return _dihedral_angles(V, F, edges(F), _face_normals(corners(V, F)))
-
-
-def _dihedral_angles(V, F, topo, N):
-    """:func:`dihedral_angles` of a checked mesh from its :func:`edges` and face normals."""
-    edge, f1, i1, f2, _, same = edge_face_pairs(F, topo)
-    tail, head = F[f1, (i1 + 1) % 3], F[f1, (i1 + 2) % 3]
-    d = V[head] - V[tail]  # the edge as face f1 traverses it
-    n1, n2 = N[f1], N[f2]
-    y = np.einsum("ij,ij->i", np.cross(n1, n2), d)
-    x = np.einsum("ij,ij->i", n1, n2) * np.linalg.norm(d, axis=1)
-    theta = np.zeros(len(topo.E))
-    theta[edge] = np.where(same, 0.0, np.arctan2(y, x))
-    return theta
+    topo = edges(F)
+    return edge_dihedral_angles(np.ascontiguousarray(V.T), np.ascontiguousarray(F.T), topo.face_edge, len(topo.E))

@@ -60,7 +60,7 @@ def _ref(what, name, *args):
 
 
 def _block(monkeypatch, block):
-    for mod in (_normals, _ncycle_core, _dihedral_h):
+    for mod in (_normals, _ncycle_core, _dihedral_h, _halfedge):
         monkeypatch.setattr(mod, "BLOCK", block)
 
 
