@@ -5,6 +5,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .check_mesh import _check_face_array
+from ._halfedge import edge_face_pairs
 from .edges import edges
 
 __all__ = ["Manifold", "manifold"]
@@ -34,14 +35,6 @@ def manifold(F, n=None):
     Unreferenced vertices are not reported (they have no faces). Only the
     connectivity is used.
 
-    Why it matters: on a non-manifold mesh the discrete Gauss-Bonnet
-    identity (angle defect plus boundary turning equals ``2 pi chi``) does
-    not hold; an edge with ``c`` faces shifts the sum by ``-(c - 2) pi``
-    (the Euler characteristic counts the edge once, the angles of all its
-    faces). Curvature estimators still run, each face seeing its own
-    neighbours, but the values at non-manifold vertices mix sheets that
-    meet there.
-
     Parameters
     ----------
     F : (m, 3) int array
@@ -53,6 +46,20 @@ def manifold(F, n=None):
     -------
     Manifold
         Named tuple ``(is_manifold, edges, edge_faces, vertices)``.
+
+    Notes
+    -----
+    Why it matters: on a non-manifold mesh the discrete Gauss-Bonnet
+    identity (angle defect plus boundary turning equals ``2 pi chi``) does
+    not hold; an edge with ``c`` faces shifts the sum by ``-(c - 2) pi``
+    (the Euler characteristic counts the edge once, the angles of all its
+    faces). Curvature estimators still run, each face seeing its own
+    neighbours, but the values at non-manifold vertices mix sheets that
+    meet there.
+
+    The fans are the connected components of a graph on the corners: the
+    two corners at each end of an edge with two faces are joined
+    (:func:`curvlib._halfedge.edge_face_pairs`).
 
     Examples
     --------
@@ -79,11 +86,7 @@ def manifold(F, n=None):
     topo = edges(F)
     bad = topo.count > 2
     # corners (node 3 f + j) at the same vertex are joined across every edge with exactly two faces
-    slots = topo.face_edge.ravel()
-    order = np.argsort(slots, kind="stable")
-    first = np.searchsorted(slots[order], np.flatnonzero(topo.count == 2))
-    s1, s2 = order[first], order[first + 1]
-    f1, i1, f2, i2 = s1 // 3, s1 % 3, s2 // 3, s2 % 3
+    _, f1, i1, f2, i2, _ = edge_face_pairs(F, topo)
     a1, b1 = 3 * f1 + (i1 + 1) % 3, 3 * f1 + (i1 + 2) % 3       # the edge's two corners in face f1
     p2, q2 = 3 * f2 + (i2 + 1) % 3, 3 * f2 + (i2 + 2) % 3
     flat = F.ravel()

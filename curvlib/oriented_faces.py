@@ -15,19 +15,12 @@ def oriented_faces(F, V=None):
     """The faces `F`, some reversed, so that every connected component is consistently oriented.
 
     Two faces are adjacent if they share a manifold edge (one used by
-    exactly two faces). In each component of that adjacency its
-    lowest-numbered face keeps its orientation and the rest follow it
-    (breadth-first spanning forest, then parity propagation by pointer
-    jumping; no Python loop over faces). If `V` is given, every *closed*
-    component (no boundary or non-manifold edge) is then turned outward: its
-    signed volume ``sum v0 . (v1 x v2) / 6`` is made positive.
-
-    Not repairable, and left as documented: a non-orientable component
-    (Möbius strip, Klein bottle) is oriented along the spanning tree, and
-    the seam that remains is reported by :func:`misoriented_edges`; faces
-    meeting only at non-manifold edges or at vertices are separate
-    components, oriented independently; open components keep the side of
-    their first face (there is no outside).
+    exactly two faces); a consistent orientation traverses every such edge
+    in opposite directions. In each component of that adjacency its
+    lowest-numbered face keeps its orientation and the rest follow it. If
+    `V` is given, every *closed* component (no boundary or non-manifold
+    edge) is then turned outward: its signed volume
+    ``sum v0 . (v1 x v2) / 6`` is made positive.
 
     Parameters
     ----------
@@ -45,6 +38,19 @@ def oriented_faces(F, V=None):
     See Also
     --------
     misoriented_edges, orientation_consistent
+
+    Notes
+    -----
+    Not repairable, and left as documented: a non-orientable component
+    (Möbius strip, Klein bottle) is oriented along the spanning tree, and
+    the seam that remains is reported by :func:`misoriented_edges`; faces
+    meeting only at non-manifold edges or at vertices are separate
+    components, oriented independently; open components keep the side of
+    their first face (there is no outside).
+
+    The flips are found without a Python loop over faces: a breadth-first
+    spanning forest of the adjacency, then the parity of flips along it by
+    pointer jumping.
 
     Examples
     --------
