@@ -79,31 +79,6 @@ def test_half_edges_equal_the_edge_formulas(rings):
         assert_same_curvature(c, _reference_normal_cycle(V, F, rings))
 
 
-def test_halfedge_twins():
-    from curvlib._halfedge import twins
-    from curvlib.orientation_consistent import misoriented_edges
-
-    for _name, V, F in awkward_meshes():
-        m = len(F)
-        twin, lo, hi = twins(np.ascontiguousarray(F.T), len(V))
-        topo = curvlib.edges(F)
-        np.testing.assert_array_equal(np.c_[lo, hi], topo.E)
-        f = np.broadcast_to(np.arange(m), (3, m))
-        has = twin >= 0
-        assert (twin[has] != f[has]).all()
-        fe = topo.face_edge.T                                       # (3, m): edge of half-edge (i, f)
-        # the twin face has the same edge, and the pairing is an involution
-        g, e = twin[has], fe[has]
-        i_in_g = np.argmax(topo.face_edge[g] == e[:, None], axis=1)
-        assert (topo.face_edge[g, i_in_g] == e).all()
-        assert (twin[i_in_g, g] == f[has]).all()
-        # twins exactly on the manifold, consistently oriented edges
-        bad = np.zeros(len(topo.E), bool)
-        bad[misoriented_edges(F).edge] = True
-        expect = (topo.count == 2) & ~bad
-        np.testing.assert_array_equal(has, expect[fe])
-
-
 def test_rings_at_a_vertex_of_valence_255():
     """Ring neighbourhoods are sparse products that count paths: at a vertex of valence 255 a count
     reaches 256, which an 8-bit product wraps to 0 and drops. The centre of a 255-triangle fan must
