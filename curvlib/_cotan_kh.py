@@ -37,7 +37,7 @@ from ._areas import corner_areas_block
 from ._dihedral_h import dihedral_hint
 from ._normals import corner_weights, face_block
 from .check_mesh import MeshError, _some
-from .edges import _edge_counts
+from ._halfedge import check_oriented, edge_counts
 
 _BLOCK = 1 << 15  # faces per block: the ~30 (block,) float64 temporaries fit in a 1-2 MB cache
 _THREADED = 1 << 16  # from this many faces on, two threads share the work
@@ -187,7 +187,7 @@ def cotan_kh(V, F, area="mixed", h="cotan", k=True, integrated=False):
         from ._areas import corner_area_array
 
         Cvor = corner_area_array(V, F, "voronoi")
-    topology = (lambda: None) if h is None else (lambda: _edge_counts(F))
+    topology = (lambda: None) if h is None else (lambda: edge_counts(F))
     if m >= _THREADED:
         # independent tasks on two threads: the edge topology, the dihedral H, and the face
         # geometry of each half of the faces
@@ -222,7 +222,7 @@ def ring_hashes(n):
 
 
 def boundary(F, FT, corners_at, ring=None, counts=None):
-    """(n,) mask of the vertices on an edge of one face (count 1), from ``_edge_counts`` or the one-ring test.
+    """(n,) mask of the vertices on an edge of one face (count 1), from ``edge_counts`` or the one-ring test.
 
     `corners_at`: the number of corners at each vertex. The one-ring test
     (`ring`: the vertex sums of the "ring" rows): at every corner of v the
@@ -240,31 +240,16 @@ def boundary(F, FT, corners_at, ring=None, counts=None):
     n = len(corners_at)
     if counts is None:
         if corners_at.max() > 1 << 12:
-            counts = _edge_counts(F)
+            counts = edge_counts(F)
         else:
             cand = (ring[0] != 0) | (ring[1] != 0)
             if not cand.any():
                 return cand
             faces = cand[FT[0]] | cand[FT[1]] | cand[FT[2]]
-            Eu, count, _ = _edge_counts(np.ascontiguousarray(F[faces]))
+            Eu, count, _ = edge_counts(np.ascontiguousarray(F[faces]))
             return (np.bincount(Eu[count == 1].ravel(), minlength=n) > 0)[:n] & cand
     Eu, count, _ = counts
     return np.bincount(Eu[count == 1].ravel(), minlength=n) > 0
-
-
-def check_oriented(F, counts, what="mean curvature"):
-    """Raise the MeshError for inconsistently oriented faces, from ``_edge_counts(F)``."""
-    _, count, forward = counts
-    if ((count == 2) & (forward != 1)).any():  # misoriented: both half-edges the same way
-        from .orientation_consistent import misoriented_edges  # the edges and faces, for the message
-
-        bad = misoriented_edges(F)
-        raise MeshError(
-            f"the faces are not consistently oriented: {len(bad.edge)} edge(s) are traversed in the same "
-            f"direction by both their faces, e.g. edge {bad.E[0].tolist()} of faces {bad.faces[0].tolist()} "
-            f"(faces {_some(np.unique(bad.faces))}); {what} has no sign there. "
-            "Fix with F = curvlib.oriented_faces(F, V)"
-        )
 
 
 def referenced_with_area(F, A, kind, what="curvature", referenced=None):
@@ -284,7 +269,7 @@ def referenced_with_area(F, A, kind, what="curvature", referenced=None):
 
 
 def finish(F, FT, area, first, S, counts, k=True, h="cotan", integrated=False, Hint=None):
-    """``(K, H)`` from the vertex sums `S` (rows `first`) and the ``_edge_counts`` of the mesh, or the MeshError.
+    """``(K, H)`` from the vertex sums `S` (rows `first`) and the ``edge_counts`` of the mesh, or the MeshError.
 
     `Hint`: the integrated H to use instead of the cotangent one (the dihedral formula).
     """
