@@ -77,6 +77,40 @@ def curvature(V, F=None, method="rusinkiewicz", **options):
                                                                      (True)
     ======================  =======================================  ===============================
 
+    Parameters
+    ----------
+    V : (n, 3) float array, or a mesh object
+        Vertex positions; or, with `F` omitted, anything :func:`as_mesh`
+        takes (a ``trimesh.Trimesh``, a ``pyvista.PolyData``, a ``(V, F)``
+        pair, a file path).
+    F : (m, 3) int array, optional
+        Triangles, consistently oriented (omitted when `V` is a mesh
+        object; ``curvature(mesh, "cotan")`` also works).
+    method : str, optional
+        One of :data:`METHODS`; default ``"rusinkiewicz"``.
+    **options
+        Passed to the estimator; see the table.
+
+    Returns
+    -------
+    Curvature
+        Named tuple ``(K, H, kmin, kmax, dmin, dmax)``: four (n,) and two
+        (n, 3) float arrays, one row per input vertex.
+
+    Raises
+    ------
+    MeshError
+        For an unknown method or option (the message lists the valid ones),
+        invalid meshes (:func:`check_mesh`) and what the estimator raises.
+
+    See Also
+    --------
+    taubin_curvature, rusinkiewicz_curvature, quadric_curvature,
+    normal_cycle_curvature, corrected_curvature, jet_curvature, mean_curvature,
+    gaussian_curvature, principal_curvatures_from_hk
+
+    Notes
+    -----
     One result, one rule: every method returns ``H = (kmin + kmax) / 2``
     and, for the tensor methods (all but "cotan" and "dihedral"),
     ``K = kmin kmax``, both from the tensor's principal values ("corrected"
@@ -123,38 +157,6 @@ def curvature(V, F=None, method="rusinkiewicz", **options):
     no surface there to estimate). "cotan" and "dihedral" raise where a
     vertex's dual cell has zero area (all its faces degenerate) or where the
     faces are inconsistently oriented.
-
-    Parameters
-    ----------
-    V : (n, 3) float array, or a mesh object
-        Vertex positions; or, with `F` omitted, anything :func:`as_mesh`
-        takes (a ``trimesh.Trimesh``, a ``pyvista.PolyData``, a ``(V, F)``
-        pair, a file path).
-    F : (m, 3) int array, optional
-        Triangles, consistently oriented (omitted when `V` is a mesh
-        object; ``curvature(mesh, "cotan")`` also works).
-    method : str, optional
-        One of :data:`METHODS`; default ``"rusinkiewicz"``.
-    **options
-        Passed to the estimator; see the table.
-
-    Returns
-    -------
-    Curvature
-        Named tuple ``(K, H, kmin, kmax, dmin, dmax)``: four (n,) and two
-        (n, 3) float arrays, one row per input vertex.
-
-    Raises
-    ------
-    MeshError
-        For an unknown method or option (the message lists the valid ones),
-        invalid meshes (:func:`check_mesh`) and what the estimator raises.
-
-    See Also
-    --------
-    taubin_curvature, rusinkiewicz_curvature, quadric_curvature,
-    normal_cycle_curvature, corrected_curvature, jet_curvature, mean_curvature,
-    gaussian_curvature, principal_curvatures_from_hk
 
     Examples
     --------

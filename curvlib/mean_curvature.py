@@ -18,32 +18,13 @@ def mean_curvature(V, F=None, *, method="cotan", integrated=False, area="mixed")
     ``H = 1/R``; reversing every face negates H. Scaling the mesh by s
     scales the pointwise H by 1/s and the integrated H by s.
 
-    ``method="cotan"`` (default, §5.7.2 / Proposition 5.7): the area
-    gradient ``-(L V)_i`` (:func:`mean_curvature_normal`, ``~ 2 H n A_i``)
-    projected on the Max vertex normal n_i (:func:`vertex_normals`):
-    integrated ``(-(L V)_i . n_i) / 2``, pointwise that divided by the
-    vertex area ``A_i`` (errata 4: the 1/2 is not optional). With mixed
-    areas this is exact (to rounding) at every vertex of a mesh inscribed in
-    a sphere whose triangles are not obtuse: there the mixed area is the
-    Voronoi area ``sum_j w_j |p - q_j|^2 / 4`` and ``(p - q_j) . n =
-    |p - q_j|^2 / (2R)``.
-
-    ``method="dihedral"`` (Steiner / normal-cycle formula the chapter
-    alludes to): every edge carries the integrated mean curvature
-    ``l_e theta_e / 2`` (:func:`dihedral_angles`), shared equally by its two
-    end points: integrated ``sum_{e at i} l_e theta_e / 4``; pointwise
-    divided by ``A_i``. Converges on regular meshes only to about a few
-    per cent on a sphere (it sees the bending of the edges, not the
-    vertex's position).
-
-    Boundary vertices get one-sided values: "cotan" projects the true area
-    gradient (whose tangential part pulls the boundary inward) on the
-    normal, so a flat patch gives 0 up to rounding at the boundary too;
-    "dihedral" has no contribution from boundary edges. Neither is the H of
-    a surface continued past the boundary. Unreferenced vertices (no face
-    uses them) get NaN pointwise, as from every curvature method of
-    :func:`curvature` (there is no surface there), and 0 integrated (the
-    integral over an empty cell: their vertex area is 0).
+    ``method="cotan"`` (default, §5.7.2, Proposition 5.7): the area gradient
+    projected on the Max vertex normal n_i, ``H_i = (grad_i A) . n_i / (2 A_i)``
+    with ``grad_i A = -(L V)_i`` (:func:`mean_curvature_normal`) and A_i the
+    vertex area (errata 4: the 1/2 is not optional). ``method="dihedral"``
+    (the edge formula): ``H_i = sum_{e at i} l_e theta_e / (4 A_i)``, theta_e the
+    dihedral angle of edge e (:func:`dihedral_angles`). Integrated: without
+    the division by A_i.
 
     Parameters
     ----------
@@ -82,6 +63,33 @@ def mean_curvature(V, F=None, *, method="cotan", integrated=False, area="mixed")
     --------
     mean_curvature_normal, dihedral_angles, gaussian_curvature,
     principal_curvatures_from_hk
+
+    Notes
+    -----
+    "cotan": ``-(L V)_i`` approximates ``2 H n A_i``; n_i is
+    :func:`vertex_normals` with Max's weights. With mixed areas it is exact
+    (to rounding) at every vertex of a mesh inscribed in a sphere whose
+    triangles are not obtuse: there the mixed area is the Voronoi area
+    ``sum_j w_j |p - q_j|^2 / 4`` and ``(p - q_j) . n = |p - q_j|^2 / (2R)``.
+
+    "dihedral" (the Steiner / normal-cycle formula the chapter alludes to):
+    every edge carries the integrated mean curvature ``l_e theta_e / 2``,
+    shared equally by its two end points. Converges on regular meshes only
+    to about a few per cent on a sphere (it sees the bending of the edges,
+    not the vertex's position).
+
+    Boundary vertices get one-sided values: "cotan" projects the true area
+    gradient (whose tangential part pulls the boundary inward) on the
+    normal, so a flat patch gives 0 up to rounding at the boundary too;
+    "dihedral" has no contribution from boundary edges. Neither is the H of
+    a surface continued past the boundary. Unreferenced vertices (no face
+    uses them) get NaN pointwise, as from every curvature method of
+    :func:`curvature` (there is no surface there), and 0 integrated (the
+    integral over an empty cell: their vertex area is 0).
+
+    Both methods, and the areas, come from one blocked pass over the faces
+    (:mod:`curvlib._cotan_kh`, shared with :func:`curvature`), which computes
+    only what H needs.
 
     References
     ----------
