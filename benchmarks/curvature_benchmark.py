@@ -572,14 +572,17 @@ def _stages(V, F, repeats=5):
     n = len(V)
     Vc, Fc = curvlib.check_mesh(V, F)
     VT, FT = np.ascontiguousarray(Vc.T), np.ascontiguousarray(Fc.T)
-    S, counts = _cotan_kh._vertex_sums(VT, FT, n, "mixed"), _edge_counts(Fc)
+    rows = {"theta", "area", "normal", "grad"}   # what curvature(method="cotan") sums
+    first, S = _cotan_kh.vertex_sums(VT, FT, n, rows, "mixed")
+    counts = _edge_counts(Fc)
+    K, H = _cotan_kh.finish(Fc, FT, "mixed", first, S, counts)
     st = {
         "check_mesh": lambda: curvlib.check_mesh(V, F),
         "edge topology (boundary, orientation)": lambda: _edge_counts(Fc),
-        "face geometry and vertex sums, one thread": lambda: _cotan_kh._vertex_sums(VT, FT, n, "mixed"),
-        "final per-vertex arithmetic": lambda: _cotan_kh._finish(Fc, FT, "mixed", S, counts),
+        "face geometry and vertex sums, one thread": lambda: _cotan_kh.vertex_sums(VT, FT, n, rows, "mixed"),
+        "final per-vertex arithmetic": lambda: _cotan_kh.finish(Fc, FT, "mixed", first, S, counts),
         "all of the above but check_mesh, two threads (cotan_kh)": lambda: _cotan_kh.cotan_kh(Vc, Fc),
-        "principal curvatures from H, K": lambda: curvlib.principal_curvatures_from_hk(S[0], S[1]),
+        "principal curvatures from H, K": lambda: curvlib.principal_curvatures_from_hk(H, K),
     }
     return {k: round(best_time(f, repeats)[0], 4) for k, f in st.items()}
 
