@@ -34,14 +34,15 @@ def check_area(area):
                     "triangle, as trimesh2)")
 
 
-def corner_areas_block(d, cn, l2, ok, kind):
+def corner_areas_block(d, cn, l2, ok, kind, cot=None):
     """The three (b,) corner areas of a block of faces, ``[C_0, C_1, C_2]``, for a canonical `kind` but voronoi.
 
     `d[i]` is corner i's cosine numerator ``-(e_{i+1} . e_{i+2})`` (unused for
     barycentric), `cn` the doubled areas ``|e1 x e2|``, `l2[i]` the squared
     length ``|e_i|^2`` of the edge opposite corner i, `ok` the non-degenerate
     faces (:func:`curvlib._tol.degenerate`); degenerate faces give 0 to every
-    corner. Circumcentric: ``C_i = (|e_{i+1}|^2 cot_{i+1} + |e_{i+2}|^2 cot_{i+2}) / 8``
+    corner. `cot` (optional): the cotangents ``d[i] / cn`` if the caller has
+    them (any value on degenerate faces). Circumcentric: ``C_i = (|e_{i+1}|^2 cot_{i+1} + |e_{i+2}|^2 cot_{i+2}) / 8``
     (the part of the Voronoi cell of corner i inside the face); mixed (Meyer et
     al. 2003): that, except in an obtuse face, which gives half its area to the
     obtuse corner and a quarter to each other corner.
@@ -51,7 +52,9 @@ def corner_areas_block(d, cn, l2, ok, kind):
         C = area / 3.0
         C = np.where(ok, C, 0.0)
         return [C, C.copy(), C.copy()]
-    cot = [x / np.where(ok, cn, 1.0) for x in d]
+    if cot is None:
+        scn = np.where(ok, cn, 1.0)
+        cot = [x / scn for x in d]
     C = []
     for i in range(3):
         j, k = (i + 2) % 3, (i + 1) % 3

@@ -95,12 +95,16 @@ def face_block_rows(VT, FT, s, first, area, Y, Cvor=None, hashes=None):
         if not ok.all():
             bad = ~ok
             th[2, :b][bad] = np.arctan2(cn[bad], d[2][bad])
+    cot = None   # the cotangents d / cn, shared by the areas and the gradient (arbitrary on degenerate faces)
+    if "grad" in first or ("area" in first and area in ("mixed", "circumcentric")):
+        scn = np.where(ok, cn, 1.0)
+        cot = [x / scn for x in d]
     if "area" in first:
         A = Y[first["area"]]
         if area == "voronoi":
             A[:, :b] = Cvor[s].T
         else:
-            for i, x in enumerate(corner_areas_block(d, cn, l2, ok, area)):
+            for i, x in enumerate(corner_areas_block(d, cn, l2, ok, area, cot)):
                 A[i, :b] = x
     if "normal" in first:
         q = first["normal"]
@@ -110,7 +114,7 @@ def face_block_rows(VT, FT, s, first, area, Y, Cvor=None, hashes=None):
             np.multiply(w, c[k], out=Y[q + 1 + k, :, :b])
     if "grad" in first:
         q = first["grad"]
-        cot = [np.where(ok, d[i] / np.where(ok, cn, 1.0), 0.0) for i in range(3)]
+        cot = [np.where(ok, x, 0.0) for x in cot]
         for k in range(3):
             ce = [e[i][k] * cot[i] for i in range(3)]
             # -2 (L V) at corner i: cot_{i+1} e_{i+1} - cot_{i+2} e_{i+2}
