@@ -23,8 +23,10 @@ Jacobi-scaled, factored by LDL^T and solved in blocks of :data:`_FIT_BLOCK`
 vertices, one ``(n, nb)`` row of arrays per step (:func:`solve`); the
 conditioning test ``lam_min > 1e-10 lam_max`` is decided from the
 factorisation where its bounds suffice. From :data:`_THREADED` vertices on,
-two threads share the work (halves of the sorted vertices, disjoint outputs;
-numpy releases the GIL in its array loops).
+two threads share the work of the jet fits (halves of the sorted vertices,
+disjoint outputs; numpy releases the GIL in its array loops); the quadric's
+lighter fits (a global length h, :data:`_THREADED_H`) run in one thread, as
+two gained nothing on a 1M-face torus.
 """
 
 import functools
@@ -35,7 +37,8 @@ import numpy as np
 _BLOCK_PAIRS = 1 << 15   # (vertex, neighbour) pairs per block of moments: work buffers of ~0.25 MB each
 _MIN_BLOCK = 16          # vertices per block at least (huge neighbourhoods: bounded work buffers)
 _FIT_BLOCK = 1 << 13     # vertices per block of the n x n solves
-_THREADED = 1 << 15      # from this many vertices on, two threads share the fits
+_THREADED = 1 << 15      # from this many vertices on, two threads share the fits (per-vertex scales: the jet)
+_THREADED_H = 1 << 62    # the same with a global length h (the quadric): never (measured: no gain, 1.08x slower)
 
 # conditioning test on the Jacobi-scaled normal matrix Mn (unit diagonal, so
 # 1 <= lam_max <= n): a vertex passes iff lam_min > _COND * lam_max.
@@ -297,7 +300,7 @@ def fit_all(V, starts, counts, indices, candidates, T1, T2, N, degree, interpola
                 out[k, rows] = sk
             valid[rows] = ok
 
-    if total >= _THREADED:   # two threads, one half of the vertices each (numpy releases the GIL)
+    if total >= (_THREADED if h is None else _THREADED_H):   # two threads, one half of the vertices each
         half = total // 2
         with ThreadPoolExecutor(max_workers=2) as pool:
             for f in [pool.submit(run, 0, half), pool.submit(run, half, total)]:

@@ -122,6 +122,7 @@ def test_blocks_and_threads(monkeypatch, name, pairs, min_block, fit_block, thre
     monkeypatch.setattr(_polyfit, "_MIN_BLOCK", min_block)
     monkeypatch.setattr(_polyfit, "_FIT_BLOCK", fit_block)
     monkeypatch.setattr(_polyfit, "_THREADED", 16 if threaded else 1 << 40)
+    monkeypatch.setattr(_polyfit, "_THREADED_H", 16 if threaded else 1 << 40)
     _assert_matches(name, False, kind, degree, interpolate)
 
 
