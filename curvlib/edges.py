@@ -61,6 +61,3 @@ def edges(F):
     A.data = np.arange(len(count), dtype=np.int64)
     face_edge = np.asarray(A[lo, hi], dtype=np.int64).reshape(F.shape)
     return EdgeTopology(E, face_edge, count)
-
-
-from ._halfedge import edge_counts as _edge_counts  # noqa: E402,F401 (transition: until _cotan_kh imports curvlib._halfedge)
