@@ -36,7 +36,7 @@ from . import _tol
 from ._areas import corner_areas_block
 from ._dihedral_h import dihedral_hint
 from ._normals import corner_weights, face_block
-from .check_mesh import MeshError, _some
+from ._validate import MeshError, some
 from ._halfedge import check_oriented, edge_counts
 
 _BLOCK = 1 << 15  # faces per block: the ~30 (block,) float64 temporaries fit in a 1-2 MB cache
@@ -264,7 +264,7 @@ def referenced_with_area(F, A, kind, what="curvature", referenced=None):
     zero = referenced & ~(A > 0)
     if zero.any():
         raise MeshError(
-            f"vertices {_some(np.flatnonzero(zero))} have a {kind} dual cell of area <= 0, "
+            f"vertices {some(np.flatnonzero(zero))} have a {kind} dual cell of area <= 0, "
             f"so their pointwise {what} is undefined ("
             + ("all their faces are degenerate: drop those faces, e.g. with curvlib.clean_mesh, or use "
                "integrated=True)" if kind == "mixed" else "use integrated=True, or the default area='mixed')")

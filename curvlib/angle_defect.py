@@ -4,7 +4,8 @@ import numpy as np
 
 from ._cotan_kh import cotan_kh
 from .boundary_vertices import boundary_vertices
-from .check_mesh import MeshError, check_mesh, _mesh_arg
+from .check_mesh import MeshError, check_mesh
+from ._validate import mesh_arg
 from .internal_angles import internal_angles_intrinsic
 
 __all__ = ["angle_defect", "angle_defect_intrinsic"]
@@ -75,7 +76,7 @@ def angle_defect(V, F=None):
     >>> float(curvlib.angle_defect(V, F).sum() / (4 * np.pi))   # Gauss-Bonnet, chi = 2
     1.0
     """
-    V, F = check_mesh(*_mesh_arg(V, F))
+    V, F = check_mesh(*mesh_arg(V, F))
     return cotan_kh(V, F, h=None, integrated=True)[0]
 
 

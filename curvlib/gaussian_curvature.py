@@ -2,7 +2,8 @@
 
 from ._areas import check_area
 from ._cotan_kh import cotan_kh
-from .check_mesh import check_mesh, _mesh_arg
+from .check_mesh import check_mesh
+from ._validate import mesh_arg
 
 __all__ = ["gaussian_curvature"]
 
@@ -68,7 +69,7 @@ def gaussian_curvature(V, F=None, *, integrated=False, area="mixed"):
     >>> bool(np.isnan(K[-1])), bool(np.isfinite(K[:-1]).all())
     (True, True)
     """
-    V, F = check_mesh(*_mesh_arg(V, F))
+    V, F = check_mesh(*mesh_arg(V, F))
     if not integrated:
         area = check_area(area)
     return cotan_kh(V, F, area, h=None, integrated=integrated)[0]

@@ -3,7 +3,8 @@
 import numpy as np
 
 from ._corners import corners
-from .check_mesh import MeshError, check_mesh, _mesh_arg
+from .check_mesh import MeshError, check_mesh
+from ._validate import mesh_arg
 
 __all__ = ["internal_angles", "internal_angles_intrinsic"]
 
@@ -40,7 +41,7 @@ def internal_angles(V, F=None):
     >>> np.degrees(curvlib.internal_angles(V, [[0, 1, 2]])).round(6)
     array([[90., 45., 45.]])
     """
-    V, F = check_mesh(*_mesh_arg(V, F))
+    V, F = check_mesh(*mesh_arg(V, F))
     return _internal_angles(corners(V, F)).T.copy()
 
 

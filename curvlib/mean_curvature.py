@@ -2,7 +2,8 @@
 
 from ._areas import check_area
 from ._cotan_kh import cotan_kh
-from .check_mesh import check_mesh, _mesh_arg, MeshError
+from .check_mesh import check_mesh, MeshError
+from ._validate import mesh_arg
 
 __all__ = ["mean_curvature", "MEAN_CURVATURE_METHODS"]
 
@@ -113,7 +114,7 @@ def mean_curvature(V, F=None, *, method="cotan", integrated=False, area="mixed")
     """
     if method not in MEAN_CURVATURE_METHODS:
         raise MeshError(f"unknown mean curvature method {method!r}; choose one of {', '.join(MEAN_CURVATURE_METHODS)}")
-    V, F = check_mesh(*_mesh_arg(V, F))
+    V, F = check_mesh(*mesh_arg(V, F))
     if not integrated:
         area = check_area(area)
     return cotan_kh(V, F, area, h=method, k=False, integrated=integrated)[1]

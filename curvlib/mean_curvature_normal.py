@@ -1,8 +1,9 @@
 """The integrated mean curvature normal: the gradient of total area (Proposition 5.7)."""
 
-from .check_mesh import check_mesh, _mesh_arg
+from .check_mesh import check_mesh
+from ._validate import mesh_arg
 from ._corners import corners
-from .cotan_laplacian import _area_gradient, _corner_cotangents
+from ._operators import area_gradient, corner_cotangents
 
 __all__ = ["mean_curvature_normal"]
 
@@ -62,10 +63,10 @@ def mean_curvature_normal(V, F=None):
     >>> bool(np.allclose(H, 1 / 2.0, rtol=1e-12))        # exact: see mean_curvature
     True
     """
-    V, F = check_mesh(*_mesh_arg(V, F))
+    V, F = check_mesh(*mesh_arg(V, F))
     # sum_j w_ij (V_i - V_j) equals -(L V)_i, but differences first avoid the
     # cancellation of |V| ~ R down to |L V| ~ h^2 / R (error eps R / h, not eps R^2 / h^2);
     # summed face by face, without assembling L
     c = corners(V, F)
-    cot, _ = _corner_cotangents(c)
-    return _area_gradient(cot, c, F, len(V))
+    cot, _ = corner_cotangents(c)
+    return area_gradient(cot, c, F, len(V))

@@ -2,40 +2,14 @@
 
 import numpy as np
 
-from . import _tol
 from ._cm import dot
 from ._normals import vertex_normals_cm
 from ._rusink_core import rusinkiewicz_tensors
 from ._tensor_frames import check_normals, principal_from_tensor, result, tangent_frames_cm
-from ._areas import check_area, corner_area_array
+from ._areas import check_area, corner_area_array, voronoi_corner_areas as _voronoi_corner_areas  # noqa: F401 (the tests' name)
 from .check_mesh import check_mesh, _mesh_arg
 
 __all__ = ["rusinkiewicz_curvature"]
-
-
-def _voronoi_corner_areas(V, F):
-    """trimesh2's corner areas: the triangle's Voronoi regions clipped to it (0 on degenerate faces)."""
-    P = V[F]
-    e = np.stack([P[:, 2] - P[:, 1], P[:, 0] - P[:, 2], P[:, 1] - P[:, 0]], axis=1)
-    cr = np.linalg.norm(np.cross(e[:, 0], e[:, 1]), axis=1)
-    area = 0.5 * cr
-    l2 = np.einsum("fij,fij->fi", e, e)
-    ew = l2 * (np.roll(l2, -1, axis=1) + np.roll(l2, -2, axis=1) - l2)
-    C = np.empty_like(l2)
-    s = 0.5 * area / np.where(ew.sum(1) != 0, ew.sum(1), 1.0)
-    for j in range(3):
-        C[:, j] = s * (ew[:, (j + 1) % 3] + ew[:, (j + 2) % 3])
-    for i in range(3):  # obtuse (or right) at corner i: the two others get l^2 tan / 8 of their edge
-        j, k = (i + 1) % 3, (i + 2) % 3
-        ob = ew[:, i] <= 0
-        dj = np.einsum("ij,ij->i", e[:, i], e[:, k])  # for corner j: edges e_i and e_k
-        dk = np.einsum("ij,ij->i", e[:, i], e[:, j])
-        cj = -0.25 * l2[:, k] * area / np.where(dj != 0, dj, 1.0)
-        ck = -0.25 * l2[:, j] * area / np.where(dk != 0, dk, 1.0)
-        C[ob, j], C[ob, k] = cj[ob], ck[ob]
-        C[ob, i] = area[ob] - cj[ob] - ck[ob]
-    C[_tol.degenerate(cr, l2.max(axis=1))] = 0.0
-    return C
 
 
 def rusinkiewicz_curvature(V, F=None, *, normals=None, area="mixed"):

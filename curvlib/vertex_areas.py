@@ -6,7 +6,8 @@ from . import _tol
 from ._areas import corner_areas_block
 from ._corners import corner_sum, corners
 from ._cotan_kh import vertex_area_sums
-from .check_mesh import MeshError, check_mesh, _mesh_arg
+from .check_mesh import MeshError, check_mesh
+from ._validate import mesh_arg
 
 __all__ = ["vertex_areas", "corner_areas", "VERTEX_AREA_KINDS"]
 
@@ -51,7 +52,7 @@ def corner_areas(V, F=None, kind="mixed"):
     """
     if kind not in VERTEX_AREA_KINDS:
         raise MeshError(f"unknown vertex area kind {kind!r}; choose one of {', '.join(VERTEX_AREA_KINDS)}")
-    V, F = check_mesh(*_mesh_arg(V, F))
+    V, F = check_mesh(*mesh_arg(V, F))
     return _corner_areas(corners(V, F), kind).T.copy()
 
 
@@ -110,7 +111,7 @@ def vertex_areas(V, F=None, kind="mixed"):
     """
     if kind not in VERTEX_AREA_KINDS:
         raise MeshError(f"unknown vertex area kind {kind!r}; choose one of {', '.join(VERTEX_AREA_KINDS)}")
-    V, F = check_mesh(*_mesh_arg(V, F))
+    V, F = check_mesh(*mesh_arg(V, F))
     return vertex_area_sums(V, F, kind)
 
 
