@@ -55,7 +55,7 @@ def face_block(VT, FT, s):
     return e, l2, c, cn, ok
 
 
-def corner_weights(e, l2, cn, ok, weighting, cos=None):
+def corner_weights(e, l2, cn, ok, weighting, cos=None, unit=False):
     """(3, b) weights ``w[i]`` of the corners of one block of faces.
 
     Corner i of a face adds ``w[i] * c`` to the normal sum of its vertex and
@@ -65,7 +65,8 @@ def corner_weights(e, l2, cn, ok, weighting, cos=None):
     (``l2[i]``), `cn` twice the areas, `ok` the non-degenerate mask, all of
     length b. `cos` (only for ``"angle"``; computed from `e` when omitted) are
     the corners' dot products ``-(e_{i+1} . e_{i+2})``. Weights are 0 on
-    degenerate faces.
+    degenerate faces. ``unit=True`` (only for ``"angle"``) returns the angles
+    theta_i themselves, the weights of the *unit* face normal ``c / cn``.
     """
     b = len(cn)
     w = np.empty((3, b))
@@ -87,6 +88,9 @@ def corner_weights(e, l2, cn, ok, weighting, cos=None):
                 else:
                     d = cos[i]
                 np.arctan2(cn, d, out=w[i])
+            if unit:
+                w *= ok
+                return w
             w *= inv
         else:
             raise ValueError(f"unknown vertex normal weighting {weighting!r}; choose one of {', '.join(WEIGHTINGS)}")
@@ -115,8 +119,7 @@ def normalise(N, total):
     """Scale the (3, n) sums N to unit length in place; 0 where ``|N| <= NORMAL_CANCEL * total``."""
     norm = np.sqrt(dot(N, N))
     good = norm > _tol.NORMAL_CANCEL * total
-    N /= np.where(good, norm, 1.0)
-    N[:, ~good] = 0.0
+    N *= np.where(good, 1.0 / np.where(good, norm, 1.0), 0.0)
     return N
 
 
@@ -138,9 +141,16 @@ def vertex_normals_cm(VT, FT, n, weighting="area", faces=False):
     W = np.empty((4, m) if per_face else (4, 3, m))  # x, y, z, |.| of the weighted normals
     for s in blocks(m, BLOCK):
         e, l2, c, cn, ok = face_block(VT, FT, s)
-        w = corner_weights(e, l2, cn, ok, weighting)
         if faces:
             _unit_block(c, cn, ok, nfT, cn0, s)
+        if weighting == "angle":   # theta_i times the unit face normal; the weights' norms are the angles
+            theta = corner_weights(e, l2, cn, ok, "angle", unit=True)
+            scn = np.where(ok, cn, 1.0)
+            for k in range(3):
+                np.multiply(theta, c[k] / scn, out=W[k, :, s])
+            W[3, :, s] = theta
+            continue
+        w = corner_weights(e, l2, cn, ok, weighting)
         if per_face:
             for k in range(3):
                 np.multiply(w[0], c[k], out=W[k, s])

@@ -242,6 +242,13 @@ def shape_operator(coef, h):
     return s11 / h, s12 / h, s22 / h
 
 
+def mean_side_length(V, F):
+    """The mean over the faces of their three side lengths: the length h that scales the quadric's fit."""
+    P = [V[F[:, i]] for i in range(3)]
+    l2 = np.array([((P[(i + 1) % 3] - P[i]) ** 2).sum(axis=1) for i in range(3)])
+    return float(np.sqrt(l2).mean())
+
+
 def fit_all(V, starts, counts, indices, candidates, T1, T2, N, degree, interpolate=True, h=None):
     """Shape operators ``(3, n)`` and validity of the polynomial fits at the `candidates`.
 

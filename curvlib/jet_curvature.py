@@ -4,7 +4,7 @@ import numpy as np
 
 from ._neighbourhoods import fit_pattern, grow, rings_or_radius
 from ._polyfit import DEGREES, fit_all, layout
-from ._quadric_fit import angle_normals
+from ._normals import vertex_normals_cm
 from .quadric_curvature import check_interpolate
 from ._tensor_frames import check_normals, principal_from_tensor, result, tangent_frames
 from .check_mesh import check_mesh, _mesh_arg, MeshError
@@ -164,7 +164,7 @@ def jet_curvature(V, F=None, *, rings=None, degree=3, normals=None, radius=None,
     if normals is not None:
         N = check_normals(normals, n)
     else:
-        N = angle_normals(V, F)[0]
+        N = vertex_normals_cm(np.ascontiguousarray(V.T), np.ascontiguousarray(F.T), n, "angle").T
     T1, T2 = tangent_frames(N)
     need = layout(degree)["n"] + 1      # neighbours needed: the unknowns and one spare
     R, step = fit_pattern(V, F, rings, radius)

@@ -3,8 +3,8 @@
 import numpy as np
 
 from ._neighbourhoods import fit_pattern, grow, rings_or_radius
-from ._polyfit import fit_all
-from ._quadric_fit import angle_normals
+from ._polyfit import fit_all, mean_side_length
+from ._normals import vertex_normals_cm
 from ._tensor_frames import check_normals, principal_from_tensor, result, tangent_frames
 from .check_mesh import check_mesh, _mesh_arg, MeshError
 
@@ -140,10 +140,11 @@ def quadric_curvature(V, F=None, *, rings=None, normals=None, radius=None, inter
     interpolate = check_interpolate(interpolate)
     V, F = check_mesh(*_mesh_arg(V, F))
     n = len(V)
-    N, h = angle_normals(V, F, normals is None)   # h: mean edge length (per face side)
-    h = h or 1.0
+    h = mean_side_length(V, F) or 1.0   # the fit's length scale
     if normals is not None:
         N = check_normals(normals, n)
+    else:
+        N = vertex_normals_cm(np.ascontiguousarray(V.T), np.ascontiguousarray(F.T), n, "angle").T
     T1, T2 = tangent_frames(N)
     R, step = fit_pattern(V, F, rings, radius)
     indices = R.indices.astype(np.intp)

@@ -191,24 +191,24 @@ def test_conditioning_test_is_the_eigenvalue_test():
         assert np.linalg.norm(M @ (coef[:, i] * dgs[i]) - r) <= 1e-12 * np.linalg.norm(M, 2) * np.linalg.norm(coef[:, i] * dgs[i])
 
 
-def test_private_angle_normals_are_vertex_normals():
-    # quadric_curvature's one-cross-product-per-face normals equal vertex_normals(..., "angle")
-    from curvlib._quadric_fit import angle_normals
+def test_fit_normals_and_length_on_awkward_input():
+    # the fits take vertex_normals(..., "angle") and h = the mean side length of the faces; an unreferenced
+    # vertex (k + 2 is only in a degenerate face), a degenerate (collinear) face and a face with its reversed
+    # duplicate (cancelling normals at its vertices) give zero normals there
+    from curvlib._normals import vertex_normals_cm
+    from curvlib._polyfit import mean_side_length
 
     s = curvlib.shapes.spherical_cap(3)
     rng = np.random.default_rng(5)
     V = np.r_[s.V + 0.01 * rng.standard_normal(s.V.shape), [[3.0, 3, 3], [3, 3, 4], [3, 3, 5]]]
     k = len(s.V)
-    # an unreferenced vertex (k + 2 is only in a degenerate face), a degenerate (collinear) face,
-    # and a face with its reversed duplicate (cancelling normals at its vertices)
     F = np.r_[s.F, [[k, k + 1, k + 2]], [[0, 1, k]], [[1, 0, k]]]
     V[k + 2] = 2 * V[k + 1] - V[k]
-    N, h = angle_normals(V, F)
-    np.testing.assert_allclose(N, curvlib.vertex_normals(V, F, "angle"), rtol=0, atol=1e-14)
+    N = vertex_normals_cm(np.ascontiguousarray(V.T), np.ascontiguousarray(F.T), len(V), "angle").T
+    np.testing.assert_array_equal(N, curvlib.vertex_normals(V, F, "angle"))
     assert not N[k + 2].any() and not N[k].any()
     P = V[F]
-    assert h == pytest.approx(np.linalg.norm(P - np.roll(P, 1, axis=1), axis=2).mean(), rel=1e-14)
-    assert angle_normals(V, F, normals=False) == (None, h)
+    assert mean_side_length(V, F) == pytest.approx(np.linalg.norm(P - np.roll(P, 1, axis=1), axis=2).mean(), rel=1e-14)
 
 
 def test_high_valence_vertex():
