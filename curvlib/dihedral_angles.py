@@ -13,7 +13,7 @@ def dihedral_angles(V, F=None):
     """Signed angle between the normals of the two faces at every edge.
 
     At an edge e with unit face normals n1, n2 on its two faces, traversed
-    as the vector e by the first,
+    as the vector e by the first::
 
         theta_e = atan2((n1 x n2) . e, (n1 . n2) |e|),
 

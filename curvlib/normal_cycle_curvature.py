@@ -11,7 +11,7 @@ __all__ = ["normal_cycle_curvature"]
 def normal_cycle_curvature(V, F=None, *, rings=None, radius=None):
     """Principal curvatures and directions from the normal-cycle tensor (Cohen-Steiner & Morvan 2003).
 
-    Over a neighbourhood B of a vertex the normal cycle gives the tensor
+    Over a neighbourhood B of a vertex the normal cycle gives the tensor::
 
         T(B) = 1/|B| sum_e beta(e) |e ∩ B| ê ê^T,
 
