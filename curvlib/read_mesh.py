@@ -170,9 +170,13 @@ def read_mesh(path, *, point_data=False, merge=True, return_info=False):
     parses glTF in Python and numpy, so a malformed file ends in an
     exception, turned into a MeshError, and never in compiled code; that
     weighed more. VTK is guarded: counts larger than the file are rejected
-    before VTK allocates for them, and its messages (it reports a malformed
-    file on stderr, often returning part of the data) are captured and
-    raised as the MeshError.
+    before VTK allocates for them; what its legacy reader trusts and would
+    crash the process on (a malformed version line, cell lists of files
+    before version 5 whose counts run past their end, cell types such as
+    polyhedra) is checked first, which costs nothing for version-5 polydata
+    and a fraction of the read for older files; and its messages (it
+    reports a malformed file on stderr, often returning part of the data)
+    are captured and raised as the MeshError.
 
     Examples
     --------
@@ -799,6 +803,7 @@ def _ply_list_records(path, body, off, name, count, props, bo):
 _VTK_POLYGONS = (5, 7, 9)          # triangle, polygon, quad
 _VTK_PIXEL, _VTK_STRIP = 8, 6      # pixel: corners (0, 1, 3, 2) in cyclic order
 _VTK_NOT_FACES = (1, 2, 3, 4)      # vertex, poly-vertex, line, poly-line
+_VTK_CELL_TYPES = _VTK_POLYGONS + (_VTK_PIXEL, _VTK_STRIP) + _VTK_NOT_FACES
 
 
 def _vtk_counts_fit(path, raw, ext):
@@ -835,6 +840,131 @@ def _vtk_counts_fit(path, raw, ext):
         if big:
             raise MeshError(f"{path}: {line.decode('ascii', 'replace').strip()!r} announces {big[0]} values, "
                             f"more than a file of {len(raw)} bytes can hold (truncated or corrupt?)")
+
+
+#: Cell-list keywords of a legacy file, and the keyword of its cell types.
+_VTK_CELL_LISTS = (b"polygons", b"triangle_strips", b"vertices", b"lines", b"cells")
+#: Data type names of the legacy format: a line ``name 1 42 double`` declares an array, not a cell list.
+_VTK_TYPE_NAMES = frozenset(b"bit unsigned_char char signed_char unsigned_short short unsigned_int int unsigned_long "
+                            b"long unsigned_long_long long_long vtktypeint64 vtktypeuint64 vtkidtype float double "
+                            b"string utf8_string variant".split())
+#: After a keyword: the rest of its word, one or two counts, the rest of the line.
+_VTK_ONE_COUNT = re.compile(rb"\S*\s+([-+]?\d+)()([^\n]*)")
+_VTK_TWO_COUNTS = re.compile(rb"\S*\s+([-+]?\d+)\s+([-+]?\d+)([^\n]*)")
+
+
+def _vtk_keywords(raw, low, begin, word, counts):
+    """(numbers, binary start, text start) of every word after `begin` that VTK would read as keyword `word`.
+
+    VTK reads a legacy file word by word and takes any whitespace-separated
+    word that *starts* with a keyword, in any case, as that keyword
+    (``POLYGONS\\xce...`` is ``polygons``); its numbers may follow on the
+    next lines. A line ``name n size type`` declares a data array, not a
+    keyword, and is left out. The data of a binary file start after the rest
+    of the line, those of an ASCII file right after the numbers. `low` is
+    ``raw.lower()``.
+    """
+    i = low.find(word, begin)
+    while i >= 0:
+        if raw[i - 1:i].isspace():
+            m = counts.match(raw, i + len(word))
+            if m and m.group(3).strip().lower() not in _VTK_TYPE_NAMES:
+                yield [int(x) for x in m.group(1, 2) if x], m.end(3) + 1, m.start(3)
+        i = low.find(word, i + 1)
+
+
+def _vtk_legacy_layout(path, raw):
+    """Check what VTK's legacy reader trusts: the version line, the cell lists before version 5, the cell types.
+
+    Files of version 5 and later store cells as offsets and connectivity,
+    which the reader's output lets curvlib check (:func:`_cell_array`).
+    Older files store each cell list as ``count, id, id, ..., count, id...``
+    and VTK copies ``count`` ids for every cell without checking that they
+    are there: a count that runs past the end of its list makes it read
+    outside its buffer and crash the process (segmentation fault). A
+    version line VTK cannot parse also sends it down that path, with a
+    version-5 file's arrays read as counts; a cell type VTK builds
+    specially (a polyhedron, 42) without the data it needs crashes it too.
+    So the version line must be well formed, every cell list of an older
+    file (``POLYGONS n size``, ``CELLS n size``, ...) must hold exactly `n`
+    cells in its `size` values, and every ``CELL_TYPES`` value of an
+    unstructured grid must be one read_mesh reads, all before VTK sees the
+    file. Lists VTK cannot read (too short, not integers) are left to VTK,
+    which reports them. The title line, which may hold any text, is not
+    searched.
+    """
+    first = raw[:256].split(b"\n", 1)[0]
+    m = re.fullmatch(rb"# vtk DataFile Version (\d{1,4})\.(\d{1,4})[ \t\r]*", first)
+    if not m:
+        raise MeshError(f"{path}: the first line is not '# vtk DataFile Version <major>.<minor>': "
+                        f"{first[:60].decode('ascii', 'replace')!r}")
+    old = int(m.group(1)) < 5
+    head = raw[:2048].split(b"\n", 4)
+    mode = head[2].split(maxsplit=1)[:1] if len(head) > 2 else []   # VTK: the first word after the title
+    if not mode or not mode[0].lower().startswith((b"ascii", b"binary")):
+        raise MeshError(f"{path}: the third line must say ASCII or BINARY; it reads "
+                        f"{(head[2] if len(head) > 2 else b'')[:40].decode('ascii', 'replace')!r}")
+    binary = mode[0].lower().startswith(b"binary")
+    dataset = head[3].lower().split() if len(head) > 3 else []
+    kind = dataset[1] if len(dataset) == 2 and dataset[0] == b"dataset" else b"?"
+    lists = () if not old else {b"polydata": _VTK_CELL_LISTS[:4], b"unstructured_grid": (b"cells",)}.get(
+        kind, _VTK_CELL_LISTS)
+    types = kind in (b"unstructured_grid", b"?")
+    if not (lists or types) or len(head) < 4:
+        return
+    begin = sum(len(line) + 1 for line in head[:3])   # the fourth line: after the title and the mode
+    low = raw.lower()
+
+    def values(where, nums, start, text_start):
+        """The last count's values (int32 big-endian in a binary file), or None if VTK cannot read them."""
+        if min(nums) < 0 or max(nums) > len(raw):
+            raise MeshError(f"{path}: {where}: a count that a file of {len(raw)} bytes cannot hold (corrupt?)")
+        n = nums[-1]
+        if binary:   # VTK skips the rest of the line, then reads n big-endian int32
+            block = raw[start:start + 4 * n]
+            return np.frombuffer(block, ">i4") if len(block) == 4 * n else None
+        tokens = raw[text_start:].split(maxsplit=n)[:n]
+        a = _numbers(b" ".join(tokens), np.int64) if len(tokens) == n else None
+        return a if a is not None and len(a) == n else None
+
+    for key in lists:
+        for nums, start, text_start in _vtk_keywords(raw, low, begin, key, _VTK_TWO_COUNTS):
+            where = f"{key.decode().upper()} {nums[0]} {nums[1]}"
+            a = values(where, nums, start, text_start)
+            if a is not None and not _legacy_cells_fit(a, nums[0]):
+                raise MeshError(f"{path}: {where}: the point counts of the cells do not add up to {nums[0]} "
+                                f"cells in {nums[1]} values (truncated or corrupt?)")
+    for nums, start, text_start in _vtk_keywords(raw, low, begin, b"cell_types", _VTK_ONE_COUNT) if types else ():
+        typ = values(f"CELL_TYPES {nums[0]}", nums, start, text_start)
+        bad = np.zeros(0, np.int64) if typ is None else np.flatnonzero(~np.isin(typ, _VTK_CELL_TYPES))
+        if len(bad):
+            raise MeshError(f"{path}: cell {int(bad[0])} has VTK cell type {int(typ[bad[0]])}, not a surface cell "
+                            "(volume or higher-order cells: extract the surface first, e.g. with pyvista's "
+                            "extract_surface)")
+
+
+def _legacy_cells_fit(a, n):
+    """Whether the legacy cell list `a` (count, ids, count, ids, ...) is exactly `n` cells, none past its end.
+
+    Lists whose cells all have the same number of points (triangles, quads)
+    are checked at once; a list of mixed cells is walked cell by cell, as
+    nothing locates cell k without reading every count before it.
+    """
+    size = len(a)
+    if size == 0:
+        return n == 0
+    c = int(a[0])
+    if c >= 0 and size % (c + 1) == 0 and size // (c + 1) == n and (a[::c + 1] == c).all():
+        return True
+    a = a.tolist()
+    p = cells = 0
+    while p < size:
+        c = a[p]
+        if c < 0 or p + 1 + c > size:
+            return False
+        p += 1 + c
+        cells += 1
+    return cells == n
 
 
 def _vtk_run(path, reader):
@@ -915,6 +1045,8 @@ def _read_vtk(path, raw, ext):
         raise MeshError(f"{path}: not a legacy VTK file (it does not start with '# vtk DataFile')")
     if ext == "vtp" and b"<VTKFile" not in raw[:4096]:
         raise MeshError(f"{path}: not a VTK XML file (no <VTKFile> element)")
+    if ext == "vtk":
+        _vtk_legacy_layout(path, raw)
     out = _vtk_run(path, vtkGenericDataObjectReader() if ext == "vtk" else vtkXMLPolyDataReader())
     kind = out.GetClassName() if out is not None else "nothing"
     if kind not in ("vtkPolyData", "vtkUnstructuredGrid"):
@@ -934,7 +1066,7 @@ def _read_vtk(path, raw, ext):
         typ = vtk_to_numpy(types).astype(np.int64) if len(counts) else np.zeros(0, np.int64)
         if len(typ) != len(counts):
             raise MeshError(f"{path}: {len(counts)} cells but {len(typ)} cell types")
-        known = np.isin(typ, _VTK_POLYGONS + (_VTK_PIXEL, _VTK_STRIP) + _VTK_NOT_FACES)
+        known = np.isin(typ, _VTK_CELL_TYPES)
         if not known.all():
             k = int(np.flatnonzero(~known)[0])
             raise MeshError(f"{path}: cell {k} has VTK cell type {int(typ[k])}, not a surface cell (volume or "
