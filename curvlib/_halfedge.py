@@ -23,7 +23,8 @@ import scipy.sparse as sp
 
 from ._cm import blocks, cross, dot, edges, gather
 from ._normals import unit_face_normals
-from .check_mesh import MeshError, _some
+from .check_mesh import MeshError
+from ._validate import some
 
 BLOCK = 1 << 14
 """Faces per block of :func:`edge_dihedral_angles`."""
@@ -195,6 +196,6 @@ def check_oriented(F, counts, what="mean curvature"):
         raise MeshError(
             f"the faces are not consistently oriented: {len(bad.edge)} edge(s) are traversed in the same "
             f"direction by both their faces, e.g. edge {bad.E[0].tolist()} of faces {bad.faces[0].tolist()} "
-            f"(faces {_some(np.unique(bad.faces))}); {what} has no sign there. "
+            f"(faces {some(np.unique(bad.faces))}); {what} has no sign there. "
             "Fix with F = curvlib.oriented_faces(F, V)"
         )

@@ -2,7 +2,8 @@
 
 import numpy as np
 
-from .check_mesh import MeshError, _check_face_array
+from .check_mesh import MeshError
+from ._validate import check_face_array
 from ._halfedge import edge_counts
 
 __all__ = ["boundary_vertices", "boundary_edge_count"]
@@ -30,7 +31,7 @@ def boundary_edge_count(F, n):
     >>> curvlib.boundary_edge_count([[0, 1, 2], [0, 2, 3]], 4).tolist()
     [2, 2, 2, 2]
     """
-    F = _check_face_array(F)
+    F = check_face_array(F)
     if len(F) and F.max() >= n:
         f = int(np.flatnonzero((F >= n).any(axis=1))[0])
         raise MeshError(f"F references vertex {int(F[f].max())} (face {f}: {F[f].tolist()}), but n = {n} vertices")

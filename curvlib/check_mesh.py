@@ -1,7 +1,6 @@
 """Validation of triangle-mesh input shared by every curvlib function."""
 
 from ._validate import MeshError, check_faces, check_vertices
-from ._validate import check_face_array as _check_face_array, check_vertices as _check_vertices, count as _count, mesh_arg as _mesh_arg, some as _some  # noqa: F401  (transition: old names until every importer uses _validate)
 
 __all__ = ["MeshError", "check_mesh"]
 

@@ -8,7 +8,8 @@ from ._normals import vertex_normals_cm
 from ._rusink_core import corrected_measures
 from ._tensor_frames import (Curvature, check_normals, check_rings, principal_from_tensor, result,
                              tangent_frames_cm)
-from .check_mesh import check_mesh, _mesh_arg, MeshError
+from .check_mesh import check_mesh, MeshError
+from ._validate import mesh_arg
 
 __all__ = ["corrected_curvature"]
 
@@ -151,7 +152,7 @@ def corrected_curvature(V, F=None, *, rings=None, radius=None, normals=None, hk=
         rings = check_rings(rings)
     if hk not in _HK:
         raise MeshError(f"unknown hk {hk!r}; choose one of {', '.join(_HK)}")
-    V, F = check_mesh(*_mesh_arg(V, F))
+    V, F = check_mesh(*mesh_arg(V, F))
     n = len(V)
     VT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(F.T)
     UT = vertex_normals_cm(VT, FT, n, "max") if normals is None else np.ascontiguousarray(check_normals(normals, n).T)

@@ -4,7 +4,6 @@ import numpy as np
 
 from ._corners import corners
 from ._operators import intrinsic_laplacian, laplacian
-from ._operators import area_gradient as _area_gradient, corner_cotangents as _corner_cotangents  # noqa: F401  (transition: mean_curvature's old import)
 from ._validate import mesh_arg, some
 from .check_mesh import MeshError, check_mesh
 

@@ -178,11 +178,11 @@ def curvature(V, F=None, method="rusinkiewicz", **options):
     curvlib.check_mesh.MeshError: method 'taubin' takes no options; got rings
     """
     if F is None or isinstance(F, str):
-        from .as_mesh import as_mesh
+        from ._mesh_objects import mesh_arrays
 
         if isinstance(F, str):    # curvature(mesh, "cotan")
             method = F
-        V, F = as_mesh(V)
+        V, F = mesh_arrays(V)   # checked below, or by the method's function
     table = _dispatch()
     if method not in table:
         raise MeshError(f"unknown curvature method {method!r}; choose one of {', '.join(METHODS)}")

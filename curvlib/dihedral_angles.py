@@ -3,7 +3,8 @@
 import numpy as np
 
 from ._halfedge import edge_dihedral_angles
-from .check_mesh import check_mesh, _mesh_arg
+from .check_mesh import check_mesh
+from ._validate import mesh_arg
 from .edges import edges
 
 __all__ = ["dihedral_angles"]
@@ -63,6 +64,6 @@ def dihedral_angles(V, F=None):
     >>> E[theta != 0].tolist(), float(theta.max() / (np.pi / 2))
     ([[0, 1]], 1.0)
     """
-    V, F = check_mesh(*_mesh_arg(V, F))
+    V, F = check_mesh(*mesh_arg(V, F))
     topo = edges(F)
     return edge_dihedral_angles(np.ascontiguousarray(V.T), np.ascontiguousarray(F.T), topo.face_edge, len(topo.E))

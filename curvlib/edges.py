@@ -5,7 +5,7 @@ from typing import NamedTuple
 import numpy as np
 import scipy.sparse as sp
 
-from .check_mesh import _check_face_array
+from ._validate import check_face_array
 
 __all__ = ["edges", "EdgeTopology"]
 
@@ -43,7 +43,7 @@ def edges(F):
     >>> topo.count.tolist()   # the diagonal 0-2 is shared
     [1, 2, 1, 1, 1]
     """
-    F = _check_face_array(F)
+    F = check_face_array(F)
     n = int(F.max()) + 1 if F.size else 1
     if F.size == 0:
         return EdgeTopology(np.zeros((0, 2), np.int64), np.zeros(F.shape, np.int64), np.zeros(0, np.int64))

@@ -2,7 +2,6 @@
 
 from ._corners import corners
 from ._face_measures import normals
-from ._face_measures import normals as _face_normals  # noqa: F401  (transition: dihedral_angles' old import)
 from ._validate import mesh_arg
 from .check_mesh import check_mesh
 

@@ -8,7 +8,8 @@ from ._normals import vertex_normals_cm
 from ._rusink_core import face_forms, misprinted_face_forms
 from ._rusink_core import face_forms as _solve_face_forms  # noqa: F401 (old name, imported by the bad-input corpus)
 from ._tensor_frames import check_normals
-from .check_mesh import check_mesh, _mesh_arg
+from .check_mesh import check_mesh
+from ._validate import mesh_arg
 
 __all__ = ["face_second_fundamental_forms", "FaceSecondFundamentalForms"]
 
@@ -90,7 +91,7 @@ def face_second_fundamental_forms(V, F=None, *, normals=None, _typeset=False):
     >>> bool(np.allclose(II, 0.5 * np.eye(2), atol=0.01))
     True
     """
-    V, F = check_mesh(*_mesh_arg(V, F))
+    V, F = check_mesh(*mesh_arg(V, F))
     if normals is None:
         N = vertex_normals_cm(np.ascontiguousarray(V.T), np.ascontiguousarray(F.T), len(V), "max").T
     else:

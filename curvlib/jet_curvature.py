@@ -7,7 +7,8 @@ from ._polyfit import DEGREES, fit_all, layout
 from ._normals import vertex_normals_cm
 from .quadric_curvature import check_interpolate
 from ._tensor_frames import check_normals, principal_from_tensor, result, tangent_frames
-from .check_mesh import check_mesh, _mesh_arg, MeshError
+from .check_mesh import check_mesh, MeshError
+from ._validate import mesh_arg
 
 __all__ = ["jet_curvature"]
 
@@ -159,7 +160,7 @@ def jet_curvature(V, F=None, *, rings=None, degree=3, normals=None, radius=None,
     rings, radius = rings_or_radius(rings, radius)
     degree = _check_degree(degree)
     interpolate = check_interpolate(interpolate)
-    V, F = check_mesh(*_mesh_arg(V, F))
+    V, F = check_mesh(*mesh_arg(V, F))
     n = len(V)
     if normals is not None:
         N = check_normals(normals, n)

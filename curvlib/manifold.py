@@ -4,7 +4,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .check_mesh import _check_face_array
+from ._validate import check_face_array
 from ._halfedge import edge_face_pairs
 from .edges import edges
 
@@ -78,7 +78,7 @@ def manifold(F, n=None):
     import scipy.sparse as sp
     from scipy.sparse.csgraph import connected_components
 
-    F = _check_face_array(F, n)
+    F = check_face_array(F, n)
     m = len(F)
     if m == 0:
         z = np.zeros(0, np.int64)

@@ -6,7 +6,6 @@ import numpy as np
 
 from ._validate import check_face_array, check_vertices
 from ._welding import check_tolerance, weld
-from ._welding import exact_groups as _exact_groups, renumber as _renumber  # noqa: F401  (transition: read_mesh's old import)
 from .check_mesh import MeshError
 
 __all__ = ["merge_vertices", "MergedVertices"]

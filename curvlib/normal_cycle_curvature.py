@@ -3,7 +3,8 @@
 from ._ncycle_core import normal_cycle
 from ._neighbourhoods import check_rings_or_radius
 from ._tensor_frames import check_rings, result
-from .check_mesh import check_mesh, _mesh_arg
+from .check_mesh import check_mesh
+from ._validate import mesh_arg
 
 __all__ = ["normal_cycle_curvature"]
 
@@ -100,5 +101,5 @@ def normal_cycle_curvature(V, F=None, *, rings=None, radius=None):
     rings, radius = check_rings_or_radius(rings, radius)
     if radius is None:
         rings = check_rings(rings)
-    V, F = check_mesh(*_mesh_arg(V, F))
+    V, F = check_mesh(*mesh_arg(V, F))
     return result(*normal_cycle(V, F, rings, radius))

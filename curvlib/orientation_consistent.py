@@ -4,7 +4,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .check_mesh import _check_face_array
+from ._validate import check_face_array
 from ._halfedge import edge_face_pairs
 from .edges import edges
 
@@ -55,7 +55,7 @@ def misoriented_edges(F):
     >>> bad.E.tolist(), bad.faces.tolist()
     ([[0, 1], [0, 3]], [[0, 2], [1, 2]])
     """
-    F = _check_face_array(F)
+    F = check_face_array(F)
     topo = edges(F)
     edge, f1, _, f2, _, same = edge_face_pairs(F, topo)
     e = edge[same]

@@ -4,7 +4,8 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse import csgraph
 
-from .check_mesh import _check_face_array, check_mesh
+from .check_mesh import check_mesh
+from ._validate import check_face_array
 from ._halfedge import edge_face_pairs
 from .edges import edges
 
@@ -66,7 +67,7 @@ def oriented_faces(F, V=None):
     if V is not None:
         V, F = check_mesh(V, F)
     else:
-        F = _check_face_array(F)
+        F = check_face_array(F)
     m = len(F)
     topo = edges(F)
     _, f1, _, f2, _, same = edge_face_pairs(F, topo)

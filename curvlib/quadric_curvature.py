@@ -6,7 +6,8 @@ from ._neighbourhoods import fit_pattern, grow, rings_or_radius
 from ._polyfit import fit_all, mean_side_length
 from ._normals import vertex_normals_cm
 from ._tensor_frames import check_normals, principal_from_tensor, result, tangent_frames
-from .check_mesh import check_mesh, _mesh_arg, MeshError
+from .check_mesh import check_mesh, MeshError
+from ._validate import mesh_arg
 
 __all__ = ["quadric_curvature"]
 
@@ -138,7 +139,7 @@ def quadric_curvature(V, F=None, *, rings=None, normals=None, radius=None, inter
     """
     rings, radius = rings_or_radius(rings, radius)
     interpolate = check_interpolate(interpolate)
-    V, F = check_mesh(*_mesh_arg(V, F))
+    V, F = check_mesh(*mesh_arg(V, F))
     n = len(V)
     h = mean_side_length(V, F) or 1.0   # the fit's length scale
     if normals is not None:

@@ -10,7 +10,8 @@ import numpy as np
 
 from ._warnings import MeshWarning
 from ._polygons import drop_repeated_corners, triangulate_polygons
-from .check_mesh import MeshError, _check_vertices, _some, check_mesh
+from .check_mesh import MeshError, check_mesh
+from ._validate import check_vertices, some
 
 __all__ = ["read_mesh", "MESH_FORMATS", "ReadInfo"]
 
@@ -226,7 +227,7 @@ def _where(k, lines):
 
 def _finish(path, V, flat, counts, lines, data, merge, stl=False):
     """Shared by every format: check sizes and indices, weld, drop repeated corners, triangulate, validate."""
-    from .merge_vertices import _exact_groups, _renumber
+    from ._welding import exact_groups, renumber
 
     nfile, mfile = len(V), len(counts)
     if mfile == 0:
@@ -244,13 +245,13 @@ def _finish(path, V, flat, counts, lines, data, merge, stl=False):
     corners32 = V.dtype == np.float32   # binary STL's corners (finite): welded on their float32 bits first
     if not corners32:
         try:
-            V = _check_vertices(V)
+            V = check_vertices(V)
         except MeshError as err:
             raise MeshError(f"{path}: {err}") from None
     vmap = np.arange(nfile)
     merged, file_flat = 0, flat
     if merge and nfile:
-        vmap, keep = _renumber(_exact_groups(V)[0])
+        vmap, keep = renumber(exact_groups(V)[0])
         merged = nfile - len(keep)
         if merged:
             V = V[keep]
@@ -258,7 +259,7 @@ def _finish(path, V, flat, counts, lines, data, merge, stl=False):
             flat = vmap[flat]
     if corners32:   # only the distinct corners are converted to float64 and checked
         try:
-            V = _check_vertices(V.astype(np.float64))
+            V = check_vertices(V.astype(np.float64))
         except MeshError as err:
             raise MeshError(f"{path}: {err}") from None
     flat2, counts2, kept, shortened = drop_repeated_corners(flat, counts)
@@ -539,7 +540,7 @@ def _read_stl(path, raw):
             P = np.ascontiguousarray(rec["p"]).reshape(-1, 3)   # float32, welded as such (see _finish)
             if m and not (np.isfinite(P.min()) and np.isfinite(P.max())):   # NaN propagates through min and max
                 good = np.isfinite(P).all(axis=1)
-                raise MeshError(f"{path}: binary STL with non-finite coordinates in facets {_some(np.unique(np.flatnonzero(~good) // 3))}")
+                raise MeshError(f"{path}: binary STL with non-finite coordinates in facets {some(np.unique(np.flatnonzero(~good) // 3))}")
             if m == 0:
                 raise MeshError(f"{path}: binary STL with 0 facets: the file has no faces")
             return P, np.arange(3 * m), np.full(m, 3), None

@@ -7,7 +7,8 @@ from ._normals import vertex_normals_cm
 from ._rusink_core import rusinkiewicz_tensors
 from ._tensor_frames import check_normals, principal_from_tensor, result, tangent_frames_cm
 from ._areas import check_area, corner_area_array, voronoi_corner_areas as _voronoi_corner_areas  # noqa: F401 (the tests' name)
-from .check_mesh import check_mesh, _mesh_arg
+from .check_mesh import check_mesh
+from ._validate import mesh_arg
 
 __all__ = ["rusinkiewicz_curvature"]
 
@@ -97,7 +98,7 @@ def rusinkiewicz_curvature(V, F=None, *, normals=None, area="mixed"):
     True
     """
     area = check_area(area)
-    V, F = check_mesh(*_mesh_arg(V, F))
+    V, F = check_mesh(*mesh_arg(V, F))
     n = len(V)
     VT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(F.T)
     NT = vertex_normals_cm(VT, FT, n, "max") if normals is None else np.ascontiguousarray(check_normals(normals, n).T)

@@ -6,7 +6,8 @@ from ._normals import vertex_normals_cm
 from ._cm import dot
 from ._rusink_core import taubin_sums
 from ._tensor_frames import principal_from_tensor, result, tangent_frames_cm
-from .check_mesh import check_mesh, _mesh_arg
+from .check_mesh import check_mesh
+from ._validate import mesh_arg
 
 __all__ = ["taubin_curvature"]
 
@@ -86,7 +87,7 @@ def taubin_curvature(V, F=None):
     >>> bool(np.abs(c.kmin - 0.5).max() > 0.1)                # kmin, kmax are not
     True
     """
-    V, F = check_mesh(*_mesh_arg(V, F))
+    V, F = check_mesh(*mesh_arg(V, F))
     n = len(V)
     VT, FT = np.ascontiguousarray(V.T), np.ascontiguousarray(F.T)
     NT, _, dbl = vertex_normals_cm(VT, FT, n, "area", faces=True)  # area-weighted normals; twice the face areas

@@ -3,7 +3,8 @@
 import numpy as np
 
 from ._normals import vertex_normals_cm
-from .check_mesh import MeshError, check_mesh, _mesh_arg
+from .check_mesh import MeshError, check_mesh
+from ._validate import mesh_arg
 
 __all__ = ["vertex_normals", "VERTEX_NORMAL_WEIGHTINGS"]
 
@@ -78,7 +79,7 @@ def vertex_normals(V, F=None, weighting="area"):
     """
     if weighting not in VERTEX_NORMAL_WEIGHTINGS:
         raise MeshError(f"unknown vertex normal weighting {weighting!r}; choose one of {', '.join(VERTEX_NORMAL_WEIGHTINGS)}")
-    V, F = check_mesh(*_mesh_arg(V, F))
+    V, F = check_mesh(*mesh_arg(V, F))
     NT = vertex_normals_cm(np.ascontiguousarray(V.T), np.ascontiguousarray(F.T), len(V), weighting)
     return np.ascontiguousarray(NT.T)
 

@@ -111,9 +111,8 @@ def test_mesh_objects_are_checked_once(sphere):
     # f(mesh): the mesh object becomes arrays (as as_mesh does) and the function's check_mesh is the
     # only one (as_mesh's own check ran before it: twice per call)
     V, F = sphere
-    names = [name for name in _mesh_functions() if inspect.signature(getattr(curvlib, name)).parameters["F"].default is None
-             and name != "curvature"]   # PENDING: curvature() converts with as_mesh (checked) and checks again
-    assert "gaussian_curvature" in names and "vertex_areas" in names
+    names = [name for name in _mesh_functions() if inspect.signature(getattr(curvlib, name)).parameters["F"].default is None]
+    assert "gaussian_curvature" in names and "curvature" in names
     counts = {(name, type(mesh).__name__): _check_mesh_calls(getattr(curvlib, name), mesh)
               for name in names for mesh in _pair_and_object(V, F)}
     assert {key: c for key, c in counts.items() if c != 1} == {}
