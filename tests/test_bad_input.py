@@ -4,7 +4,7 @@ The promise: whatever mesh a user brings, curvlib returns finite values (NaN
 only where the docstring documents it, one row per input vertex for
 per-vertex outputs) or raises :class:`curvlib.MeshError` whose message names
 the problem, in reasonable time. The cases are built by
-:mod:`curvlib._bad_input_corpus` (shared with the book's reliability page).
+:mod:`curvlib.testing.bad_input` (shared with the book's reliability page).
 """
 
 import subprocess

@@ -1,14 +1,33 @@
-"""A corpus of awkward and invalid meshes, and a harness that runs curvlib on them (private).
+"""The bad-input corpus: awkward and invalid meshes and files, and a harness that runs curvlib on them.
 
-Used by ``tests/test_bad_input.py`` and by the book's reliability page, so the
-table of cases and behaviours on that page is computed, not typed. Nothing
-here is public API: names and cases may change.
+What it is for: checking that every public function answers bad input the
+way curvlib promises -- a result that passes its checks, or a
+:class:`curvlib.MeshError` that names the problem, never another exception,
+a wrong-length array or an undocumented NaN, and never a hang. The test
+suite (``tests/test_bad_input.py``) and the book's reliability page run the
+same corpus, so the page's table of cases and outcomes is computed, not
+typed; you can run it on your own functions the same way.
 
-:func:`array_cases` returns in-memory ``(V, F)`` cases, :func:`file_cases`
-writes malformed and unusual files of every format of
-:data:`curvlib.MESH_FORMATS` into a folder, :func:`targets` lists every
-public function with how to call it, and :func:`run` calls one target on one
-case and classifies the outcome.
+- :func:`array_cases` -- in-memory ``(V, F)`` cases (:class:`Case`), from
+  wrong shapes and dtypes to zero-area faces and Möbius strips;
+- :func:`file_cases` -- malformed and unusual files of every format of
+  :data:`curvlib.MESH_FORMATS`, written into a folder (:class:`FileCase`);
+- :func:`targets` -- every public function of curvlib with how to call it;
+- :func:`run` -- calls one target on one case and classifies the outcome
+  (:class:`Outcome`), with :func:`check_result` checking returned values
+  against :func:`unsupported_vertices` (where NaN is documented);
+- :data:`EXPECTED_ERRORS` -- the message (part) each rejected case must give.
+
+The cases grow as bugs are found; their names are stable enough to cite.
+
+Examples
+--------
+>>> import numpy as np, curvlib
+>>> from curvlib.testing import bad_input
+>>> case = next(c for c in bad_input.array_cases() if c.name in bad_input.EXPECTED_ERRORS)
+>>> out = bad_input.run(curvlib.check_mesh, "check_mesh", case.V, case.F)
+>>> out.kind, bad_input.EXPECTED_ERRORS[case.name] in out.message
+('MeshError', True)
 """
 
 import collections
@@ -47,7 +66,7 @@ def _octahedron():
 
 def _grid(n=5):
     """A flat (n x n)-vertex square grid in z = 0, normals +z."""
-    from .shapes import grid_faces
+    from ..shapes import grid_faces
 
     x = np.linspace(0.0, 1.0, n)
     X, Y = np.meshgrid(x, x, indexing="ij")
@@ -69,7 +88,7 @@ def _moebius(n=12):
 
 def array_cases():
     """The in-memory cases: a list of :class:`Case`, each (V, F) as a user might pass them."""
-    from . import shapes
+    from .. import shapes
 
     Vt, Ft = _tetrahedron()
     Vo, Fo = _octahedron()
@@ -332,7 +351,7 @@ def targets():
 
 def unsupported_vertices(V, F):
     """Vertices with no estimate by the documented rule: unreferenced, or all of their faces degenerate."""
-    from ._tol import degenerate
+    from .._tol import degenerate
 
     V, F = np.asarray(V, dtype=float), np.asarray(F, dtype=np.int64)
     a, b = V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]
@@ -346,17 +365,17 @@ def unsupported_vertices(V, F):
 
 def _no_normal(V, F):
     """Vertices whose vertex normal is undefined (zero) for some weighting: their face normals cancel."""
-    from .vertex_normals import VERTEX_NORMAL_WEIGHTINGS, vertex_normals
+    from ..vertex_normals import VERTEX_NORMAL_WEIGHTINGS, vertex_normals
 
     return np.any([np.linalg.norm(vertex_normals(V, F, w), axis=1) == 0 for w in VERTEX_NORMAL_WEIGHTINGS], axis=0)
 
 
 def _all_faces_skipped(V, F):
     """Vertices all of whose faces Rusinkiewicz's per-face fit skips (degenerate or sliver faces)."""
-    from .face_second_fundamental_forms import _solve_face_forms
-    from .vertex_normals import vertex_normals
+    from .._rusink_core import face_forms
+    from ..vertex_normals import vertex_normals
 
-    ok = _solve_face_forms(V, F, vertex_normals(V, F, weighting="max"))[-1]
+    ok = face_forms(V, F, vertex_normals(V, F, weighting="max"))[-1]
     good = np.zeros(len(V), dtype=bool)
     good[F[ok].ravel()] = True
     return ~good
@@ -444,7 +463,7 @@ def run(call, kind, V, F, *, limit=5.0):
     than :class:`curvlib.MeshError`, a result of the wrong length, an
     undocumented NaN, or a call slower than `limit` seconds.
     """
-    from .check_mesh import MeshError
+    from ..check_mesh import MeshError
 
     t0 = time.perf_counter()
     try:
