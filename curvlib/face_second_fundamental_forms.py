@@ -6,7 +6,6 @@ import numpy as np
 
 from ._normals import vertex_normals_cm
 from ._rusink_core import face_forms, misprinted_face_forms
-from ._rusink_core import face_forms as _solve_face_forms  # noqa: F401 (old name, imported by the bad-input corpus)
 from ._tensor_frames import check_normals
 from .check_mesh import check_mesh
 from ._validate import mesh_arg
