@@ -2,7 +2,9 @@
 
 import numpy as np
 
+from ._angles import corner_angles
 from ._corners import corners
+from ._heron import heron_area
 from .check_mesh import MeshError, check_mesh
 from ._validate import mesh_arg
 
@@ -42,12 +44,7 @@ def internal_angles(V, F=None):
     array([[90., 45., 45.]])
     """
     V, F = check_mesh(*mesh_arg(V, F))
-    return _internal_angles(corners(V, F)).T.copy()
-
-
-def _internal_angles(c):
-    """(3, m) corner angles (corner-major) from precomputed :class:`curvlib._corners.Corners`."""
-    return np.arctan2(c.cross_norm, c.dot)
+    return corner_angles(corners(V, F)).T.copy()
 
 
 def internal_angles_intrinsic(l_sq):
@@ -89,7 +86,7 @@ def internal_angles_intrinsic(l_sq):
     if not np.isfinite(l_sq).all() or (l_sq < 0).any():
         bad = np.flatnonzero(~np.isfinite(l_sq).all(axis=1) | (l_sq < 0).any(axis=1))
         raise MeshError(f"l_sq must hold finite non-negative squared lengths; faces {bad[:5].tolist()} do not")
-    area4 = 4.0 * _heron_area(np.sqrt(l_sq))
+    area4 = 4.0 * heron_area(np.sqrt(l_sq))
     # corner i: adj = x + y - z with z = l_sq[:, i] (opposite side), x, y the other two.
     # Subtract z from the larger of x, y first: when that difference cancels it is
     # exact (Sterbenz), so a needle's near-right angles keep their O(eps) accuracy
@@ -97,19 +94,3 @@ def internal_angles_intrinsic(l_sq):
     x, y = np.roll(l_sq, -1, axis=1), np.roll(l_sq, -2, axis=1)
     adj = (np.maximum(x, y) - l_sq) + np.minimum(x, y)
     return np.arctan2(area4[:, None], adj)
-
-
-def _heron_area(l):
-    """Triangle areas from side lengths, Kahan's cancellation-free Heron formula.
-
-    Raises MeshError for sides that violate the triangle inequality beyond
-    rounding; a flat (collinear) triangle gets area 0.
-    """
-    s = -np.sort(-l, axis=1)  # descending: a >= b >= c
-    a, b, c = s[:, 0], s[:, 1], s[:, 2]
-    q = (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c))
-    tol = 8 * np.finfo(float).eps * np.maximum(a, np.finfo(float).tiny) ** 4
-    if (q < -tol).any():
-        bad = np.flatnonzero(q < -tol)
-        raise MeshError(f"squared edge lengths violate the triangle inequality in {len(bad)} face(s): {bad[:5].tolist()}")
-    return 0.25 * np.sqrt(np.maximum(q, 0.0))

@@ -101,30 +101,13 @@ def test_the_package_is_found():
     assert len(FILES) > 50 and PACKAGE / "check_mesh.py" in FILES
 
 
-#: Accesses not switched yet, file -> texts as reported: each needs its helper moved into a toolkit module by
-#: the file's owner. Only shrinks (test_pending_accesses_are_still_there fails once one is gone: delete it here).
-PENDING = {
-    "curvlib/shapes/spherical_cap.py": {"from curvlib.shapes.icosphere import _check_positive"},
-    "curvlib/shapes/torus.py": {"from curvlib.shapes.icosphere import _check_positive"},
-    "curvlib/shapes/voxel_surface.py": {"from curvlib.shapes.icosphere import _subdivide"},
-    "curvlib/smooth/geodesic_disk.py": {"from curvlib.smooth.metric import _det_W"},
-}
-
-
 def _found():
     return {str(p.relative_to(ROOT)): {text for _, text in v} for p in FILES if (v := violations(p))}
 
 
 def test_no_file_imports_another_files_private_names():
-    bad = {path: sorted(texts - PENDING.get(path, set())) for path, texts in _found().items()}
-    bad = {path: texts for path, texts in bad.items() if texts}
-    assert bad == {}, "\n".join(f"{path}: {text}" for path, texts in bad.items() for text in texts)
-
-
-def test_pending_accesses_are_still_there():
-    found = _found()
-    gone = {path: sorted(texts - found.get(path, set())) for path, texts in PENDING.items()}
-    assert {path: texts for path, texts in gone.items() if texts} == {}, "switched: delete these from PENDING"
+    bad = _found()
+    assert bad == {}, "\n".join(f"{path}: {text}" for path, texts in bad.items() for text in sorted(texts))
 
 
 @pytest.mark.parametrize("source, expected", [

@@ -3,6 +3,8 @@
 import numpy as np
 
 from ._exact_mesh import ExactMesh
+from ._params import check_positive
+from ._subdivide import subdivide
 
 __all__ = ["icosphere"]
 
@@ -21,22 +23,6 @@ def _icosahedron():
         dtype=np.int64,
     )
     return V / np.linalg.norm(V, axis=1, keepdims=True), F
-
-
-def _subdivide(V, F):
-    """Split every triangle into four at its edge midpoints (vectorised)."""
-    half = np.stack([F, np.roll(F, -1, axis=1)], axis=2).reshape(-1, 2)  # edge i -> i+1
-    key = np.sort(half, axis=1)
-    uniq, inv = np.unique(key[:, 0] * len(V) + key[:, 1], return_inverse=True)
-    a, b = uniq // len(V), uniq % len(V)
-    mid = len(V) + inv.reshape(F.shape)  # mid[f, i] = midpoint of edge (i, i+1)
-    V = np.vstack([V, 0.5 * (V[a] + V[b])])
-    m01, m12, m20 = mid[:, 0], mid[:, 1], mid[:, 2]
-    F = np.concatenate([
-        np.stack([F[:, 0], m01, m20], 1), np.stack([F[:, 1], m12, m01], 1),
-        np.stack([F[:, 2], m20, m12], 1), np.stack([m01, m12, m20], 1),
-    ])
-    return V, F
 
 
 def icosphere(level=3, radius=1.0):
@@ -66,10 +52,10 @@ def icosphere(level=3, radius=1.0):
     >>> len(s.V), len(s.F), float(s.H[0]), float(s.K[0])
     (162, 320, 0.3333333333333333, 0.1111111111111111)
     """
-    level, radius = _check_level(level), _check_positive(radius, "radius")
+    level, radius = _check_level(level), check_positive(radius, "radius")
     V, F = _icosahedron()
     for _ in range(level):
-        V, F = _subdivide(V, F)
+        V, F = subdivide(V, F)
         V /= np.linalg.norm(V, axis=1, keepdims=True)
     n = len(V)
     N = V.copy()
@@ -85,15 +71,3 @@ def _check_level(level):
     if not isinstance(level, (int, np.integer)) or isinstance(level, bool) or not 0 <= level <= 9:
         raise MeshError(f"level must be an integer from 0 to 9; got {level!r}")
     return int(level)
-
-
-def _check_positive(x, name):
-    from ..check_mesh import MeshError
-
-    try:
-        x = float(x)
-    except (TypeError, ValueError):
-        raise MeshError(f"{name} must be a positive number; got {x!r}") from None
-    if not np.isfinite(x) or x <= 0:
-        raise MeshError(f"{name} must be a positive number; got {x!r}")
-    return x

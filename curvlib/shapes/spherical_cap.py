@@ -4,7 +4,8 @@ import numpy as np
 
 from ..check_mesh import MeshError
 from ._exact_mesh import ExactMesh
-from .icosphere import _check_positive, icosphere
+from ._params import check_positive
+from .icosphere import icosphere
 
 __all__ = ["spherical_cap"]
 
@@ -38,7 +39,7 @@ def spherical_cap(level=4, radius=1.0, angle=np.pi / 3):
     >>> curvlib.euler_characteristic(cap.V, cap.F), len(curvlib.boundary_loops(cap.F))
     (1, 1)
     """
-    radius = _check_positive(radius, "radius")
+    radius = check_positive(radius, "radius")
     if not 0 < float(angle) < np.pi:
         raise MeshError(f"angle must be strictly between 0 and pi; got {angle!r}")
     s = icosphere(level, radius)

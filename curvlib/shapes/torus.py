@@ -4,7 +4,7 @@ import numpy as np
 
 from ..check_mesh import MeshError
 from ._exact_mesh import ExactMesh
-from .icosphere import _check_positive
+from ._params import check_positive
 
 __all__ = ["torus", "grid_faces"]
 
@@ -65,7 +65,7 @@ def torus(R=1.0, r=0.4, n_major=64, n_minor=None):
     >>> float(t.K.max()), float(t.K.min())     # outer and inner equator
     (0.8, -1.3333333333333333)
     """
-    R, r = _check_positive(R, "R"), _check_positive(r, "r")
+    R, r = check_positive(R, "R"), check_positive(r, "r")
     if not r < R:
         raise MeshError(f"torus needs 0 < r < R (a ring torus); got R={R:g}, r={r:g}")
     if n_minor is None:

@@ -4,7 +4,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from ..check_mesh import MeshError
-from .icosphere import _subdivide
+from ._subdivide import subdivide
 
 __all__ = ["voxel_surface", "holed_plate"]
 
@@ -64,7 +64,7 @@ def voxel_surface(mask, *, subdivisions=0, smoothing=0):
     F = np.concatenate([Qi[:, [0, 1, 2]], Qi[:, [0, 2, 3]]]).astype(np.int64)
     V = pts.astype(float)
     for _ in range(int(subdivisions)):
-        V, F = _subdivide(V, F)
+        V, F = subdivide(V, F)
     if smoothing:
         V = _taubin_smooth(V, F, int(smoothing))
     return V, F

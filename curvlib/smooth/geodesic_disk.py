@@ -16,7 +16,8 @@ import numpy as np
 import sympy as sp
 
 from .geodesic_circle import GeodesicCircle
-from .metric import MetricError, _det_W, christoffel_symbols, metric_of
+from ._metric_det import det_W
+from .metric import MetricError, christoffel_symbols, metric_of
 
 __all__ = ["geodesic_circle_at", "shoot_geodesic_circle", "ShotGeodesicCircle"]
 
@@ -348,7 +349,7 @@ def geodesic_circle_at(S, point, r, order=5, *, exact=True):
         u0, v0 = (sp.sympify(c) for c in point)
     except (TypeError, ValueError, sp.SympifyError):
         raise MetricError(f"point must be a pair (u0, v0); got {point!r}") from None
-    _det_W(E, F, G)
+    det_W(E, F, G)
     means, _ = _series_coefficients(E, F, G, u, v, (u0, v0), order, exact)
     coef = [_to_sympy(c) for c in means]
     C = sp.expand(2 * sp.pi * sum(c * r ** n for n, c in enumerate(coef)))

@@ -12,6 +12,7 @@ computed this way is Gauss's Theorema Egregium (§5.5).
 import sympy as sp
 
 from ..check_mesh import MeshError
+from ._metric_det import det_W
 from ._simplify import tidy
 
 __all__ = ["MetricError", "metric_of", "gaussian_curvature_from_metric", "christoffel_symbols",
@@ -85,14 +86,6 @@ def _check(E, F, G, u, v):
     return (*out, u, v)
 
 
-def _det_W(E, F, G):
-    """``EG - F^2``, with a MetricError if it vanishes identically."""
-    W = sp.cancel(E * G - F ** 2)
-    if W == 0 or (not W.is_rational_function(*(W.free_symbols or [sp.Dummy()])) and sp.simplify(W) == 0):
-        raise MetricError(f"degenerate metric: EG - F^2 = 0 identically (E = {E}, F = {F}, G = {G})")
-    return W
-
-
 def gaussian_curvature_from_metric(E, F, G, u, v):
     """Gaussian curvature from ``E, F, G`` alone, by Brioschi's formula.
 
@@ -146,7 +139,7 @@ def gaussian_curvature_from_metric(E, F, G, u, v):
     0
     """
     E, F, G, u, v = _check(E, F, G, u, v)
-    W = _det_W(E, F, G)
+    W = det_W(E, F, G)
     Eu, Ev, Fu, Fv, Gu, Gv = E.diff(u), E.diff(v), F.diff(u), F.diff(v), G.diff(u), G.diff(v)
     M1 = sp.Matrix([[-E.diff(v, 2) / 2 + F.diff(u, v) - G.diff(u, 2) / 2, Eu / 2, Fu - Ev / 2],
                     [Fv - Gu / 2, E, F],
@@ -189,7 +182,7 @@ def christoffel_symbols(E, F, G, u, v):
     [-1/y, 1/y, -1/y]
     """
     E, F, G, u, v = _check(E, F, G, u, v)
-    W = _det_W(E, F, G)
+    W = det_W(E, F, G)
     g = sp.Matrix([[E, F], [F, G]])
     ginv = sp.Matrix([[G, -F], [-F, E]]) / W
     x = (u, v)
@@ -237,7 +230,7 @@ def laplace_beltrami(f, E, F, G, u, v, *, at=None):
     """
     E, F, G, u, v = _check(E, F, G, u, v)
     f = sp.sympify(f)
-    W = _det_W(E, F, G)
+    W = det_W(E, F, G)
     ginv = sp.Matrix([[G, -F], [-F, E]]) / W
     Gam = christoffel_symbols(E, F, G, u, v)
     x = (u, v)
@@ -299,7 +292,7 @@ def geodesic_curvature_from_metric(E, F, G, u, v, curve, t):
     sqrt(3)/3
     """
     E, F, G, u, v = _check(E, F, G, u, v)
-    W = _det_W(E, F, G)
+    W = det_W(E, F, G)
     try:
         cu, cv = (sp.sympify(c) for c in curve)
     except (TypeError, ValueError, sp.SympifyError):
