@@ -16,24 +16,6 @@ __all__ = ["corrected_curvature"]
 _HK = ("tensor", "measures")
 
 
-def _face_measures(V, F, U):
-    """mu0, mu1, mu2 (m,) and the anisotropic measure muXY (m, 3, 3) of every face."""
-    x0, x1, x2 = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
-    u0, u1, u2 = U[F[:, 0]], U[F[:, 1]], U[F[:, 2]]
-    ub = (u0 + u1 + u2) / 3.0
-    x01, x02 = x1 - x0, x2 - x0
-    dot = lambda a, b: np.einsum("ij,ij->i", a, b)  # noqa: E731
-    mu0 = 0.5 * dot(ub, np.cross(x01, x02))
-    # translation invariant form of (u2-u1) x x0 + (u0-u2) x x1 + (u1-u0) x x2
-    mu1 = 0.5 * dot(ub, np.cross(u2 - u1, x0 - x0) + np.cross(u0 - u2, x01) + np.cross(u1 - u0, x02))
-    mu2 = 0.5 * dot(u0, np.cross(u1, u2))
-    # muXY[X, Y] = 1/2 ub . (u02[Y] (X x x01) - u01[Y] (X x x02))
-    #            = 1/2 ((x01 x ub)[X] u02[Y] - (x02 x ub)[X] u01[Y])
-    a, b = np.cross(x01, ub), np.cross(x02, ub)
-    muXY = 0.5 * (a[:, :, None] * (u2 - u0)[:, None, :] - b[:, :, None] * (u1 - u0)[:, None, :])
-    return mu0, mu1, mu2, muXY
-
-
 def corrected_curvature(V, F=None, *, rings=None, radius=None, normals=None, hk="tensor"):
     """Curvatures from the interpolated corrected curvature measures (Lachaud et al. 2020).
 

@@ -6,7 +6,7 @@ from ._cm import dot
 from ._normals import vertex_normals_cm
 from ._rusink_core import rusinkiewicz_tensors
 from ._tensor_frames import check_normals, principal_from_tensor, result, tangent_frames_cm
-from ._areas import check_area, corner_area_array, voronoi_corner_areas as _voronoi_corner_areas  # noqa: F401 (the tests' name)
+from ._areas import check_area, corner_area_array
 from .check_mesh import check_mesh
 from ._validate import mesh_arg
 

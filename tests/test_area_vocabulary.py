@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import curvlib
-from curvlib.rusinkiewicz_curvature import _voronoi_corner_areas
+from curvlib._areas import voronoi_corner_areas
 
 AREA_METHODS = ("cotan", "dihedral", "rusinkiewicz")
 
@@ -44,7 +44,7 @@ def test_every_kind_works_for_every_method(method):
 
 def test_voronoi_cells_for_cotan_are_trimesh2s():
     V, F = _obtuse_torus()
-    A = np.bincount(F.ravel(), weights=_voronoi_corner_areas(V, F).ravel(), minlength=len(V))
+    A = np.bincount(F.ravel(), weights=voronoi_corner_areas(V, F).ravel(), minlength=len(V))
     Hint = curvlib.mean_curvature(V, F, integrated=True)
     np.testing.assert_allclose(curvlib.mean_curvature(V, F, area="voronoi"), Hint / A, rtol=1e-13)
     Kint = curvlib.gaussian_curvature(V, F, integrated=True)

@@ -30,10 +30,10 @@ def _mesh(name):
 def _corrected_undefined(V, F):
     """Vertices where corrected_curvature documents NaN: summed corrected area mu0 <= 0."""
     from curvlib._neighbourhoods import face_star
-    from curvlib.corrected_curvature import _face_measures
+    from curvlib.testing.reference.tensor import corrected_measures
 
     U = curvlib.vertex_normals(V, F, weighting="max")
-    mu0 = _face_measures(V, F, U)[0]
+    mu0 = corrected_measures(V, F, U)[0]
     return face_star(F, len(V), 1) @ mu0 <= 0
 
 
