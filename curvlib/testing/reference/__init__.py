@@ -6,3 +6,7 @@ against them. Grouped by family: ``cotan`` (angle defect, cotangent and dihedral
 H, vertex areas), ``tensor`` (Taubin, Rusinkiewicz, face forms, corrected),
 ``fits`` (quadric, jet), ``topology`` (vertex normals, half-edges, normal cycle).
 """
+
+from . import cotan, fits, tensor, topology
+
+__all__ = ["cotan", "fits", "tensor", "topology"]
